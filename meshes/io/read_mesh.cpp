@@ -17,8 +17,14 @@
 #include <sstream>
 
 #include "analysis/input_error.hpp"
+#include "meshes/io/format_precheck.hpp"
+#include "meshes/io/vertex_welder.hpp"
 
 namespace blue::meshes {
+using detail::double_key;
+using detail::float_key;
+using detail::VertexWelder;
+
 namespace {
 
 std::string lower(std::string s) {
@@ -45,62 +51,6 @@ std::string slurp(const std::string& path) {
   in.read(bytes.data(), static_cast<std::streamsize>(size));
   if (static_cast<std::uint64_t>(in.gcount()) != size) fail(path, "short read");
   return bytes;
-}
-
-// Open-addressing hash set of vertex keys (bit patterns of the coordinates) -> new index.
-// Keys live in the slots, so that a lookup touches one cache line.
-template <class Word>
-class VertexWelder {
- public:
-  explicit VertexWelder(std::size_t expected) {
-    std::size_t cap = 16;
-    while (cap < 2 * expected + 16) cap <<= 1;
-    slots_.assign(cap, Slot{});
-    mask_ = cap - 1;
-    keys_.reserve(expected);
-  }
-  // Returns the index of `k` (inserting it if new).
-  int insert(const std::array<Word, 3>& k) {
-    std::uint64_t h = static_cast<std::uint64_t>(k[0]) * 0x9E3779B97F4A7C15ull;
-    h ^= (static_cast<std::uint64_t>(k[1]) + (h >> 31)) * 0xC2B2AE3D27D4EB4Full;
-    h ^= (static_cast<std::uint64_t>(k[2]) + (h >> 29)) * 0x165667B19E3779F9ull;
-    h ^= h >> 32;
-    std::size_t i = static_cast<std::size_t>(h) & mask_;
-    while (true) {
-      Slot& s = slots_[i];
-      if (s.id < 0) {
-        s.key = k;
-        s.id = static_cast<int>(keys_.size());
-        keys_.push_back(k);
-        return s.id;
-      }
-      if (s.key == k) return s.id;
-      i = (i + 1) & mask_;
-    }
-  }
-  const std::vector<std::array<Word, 3>>& keys() const { return keys_; }
-
- private:
-  struct Slot {
-    std::array<Word, 3> key{};
-    int id = -1;
-  };
-  std::vector<Slot> slots_;
-  std::size_t mask_ = 0;
-  std::vector<std::array<Word, 3>> keys_;
-};
-
-std::uint32_t float_key(float f) {
-  if (f == 0.0f) f = 0.0f;  // -0 and +0 are the same point
-  std::uint32_t u;
-  std::memcpy(&u, &f, 4);
-  return u;
-}
-std::uint64_t double_key(double d) {
-  if (d == 0.0) d = 0.0;
-  std::uint64_t u;
-  std::memcpy(&u, &d, 8);
-  return u;
 }
 
 std::string printable(const char* p, std::size_t n) {
@@ -279,37 +229,12 @@ MeshFile read_binary_stl(const std::string& bytes, const std::string& name, Leng
 namespace {
 
 // Imports with assimp: counts polygons, triangulates, flattens the node tree with transforms.
-MeshFile read_with_assimp(const std::string& path, const std::string& format, const std::string& bytes,
+MeshFile read_with_assimp(const std::string& path, const std::string& format,
                           double scale, const ReadOptions& options) {
   MeshFile out;
   MeshFileInfo& info = out.info;
   info.path = path;
   info.format = format;
-
-  // Truncation check for ASCII STL: assimp stops quietly at the end of the text.
-  std::size_t ascii_facets = 0;
-  if (format == "ASCII STL") {
-    const std::string low = lower(bytes);
-    for (std::size_t pos = low.find("endfacet"); pos != std::string::npos; pos = low.find("endfacet", pos + 8))
-      ++ascii_facets;
-    const auto last_end = low.rfind("endsolid");
-    const auto last_facet = low.rfind("facet");
-    if (last_end == std::string::npos || (last_facet != std::string::npos && last_facet > last_end))
-      fail(path, "ASCII STL without a final 'endsolid' (truncated file?)");
-    if (low.find("nan") != std::string::npos || low.find("inf") != std::string::npos) {
-      // assimp's float parser would silently read these; look for them as numbers.
-      std::istringstream words(low);
-      std::string w;
-      std::size_t line_facet = 0;
-      while (words >> w) {
-        if (w == "facet") ++line_facet;
-        if (w == "nan" || w == "-nan" || w == "+nan" || w == "inf" || w == "-inf" || w == "+inf" ||
-            w == "infinity" || w == "-infinity")
-          fail(path, "facet " + std::to_string(line_facet == 0 ? 0 : line_facet - 1) +
-                         " has a non-finite coordinate (" + w + ")");
-      }
-    }
-  }
 
   Assimp::Importer importer;
   const aiScene* scene = importer.ReadFile(path, 0);
@@ -389,9 +314,6 @@ MeshFile read_with_assimp(const std::string& path, const std::string& format, co
   }
   if (tris.empty()) fail(path, "no triangles in the file");
   if (tris.size() > 500000000u) fail(path, "more than 500 million triangles");
-  if (ascii_facets && ascii_facets != tris.size())
-    fail(path, "ASCII STL has " + std::to_string(ascii_facets) + " 'endfacet' but " +
-                   std::to_string(tris.size()) + " triangles were read (malformed facet?)");
 
   out.mesh.V.resize(static_cast<Eigen::Index>(verts.size()), 3);
   for (std::size_t i = 0; i < verts.size(); ++i) out.mesh.V.row(static_cast<Eigen::Index>(i)) = verts[i].transpose();
@@ -430,6 +352,7 @@ MeshFile read_mesh(const std::string& path, const ReadOptions& options) {
   double scale = options.units ? metres_per_unit(*options.units) : 1e-3;
   std::string unit_source = options.units ? "given" : "default (the file stores no unit)";
   if (ext == ".3mf") {
+    detail::check_3mf_package(path);
     const auto declared = read_3mf_unit(path);
     const std::string d = declared ? *declared : "millimeter";
     static const std::pair<const char*, double> units3mf[] = {
@@ -454,17 +377,20 @@ MeshFile read_mesh(const std::string& path, const ReadOptions& options) {
     std::size_t first = bytes.find_first_not_of(" \t\r\n");
     const bool ascii_start = first != std::string::npos && lower(bytes.substr(first, 5)) == "solid";
     if (is_binary_stl_size(bytes.size(), count) && options.assimp_for_binary_stl) {
-      out = read_with_assimp(path, "binary STL (assimp)", bytes, scale, options);
+      out = read_with_assimp(path, "binary STL (assimp)", scale, options);
     } else if (is_binary_stl_size(bytes.size(), count) || !ascii_start) {
       out = read_binary_stl(bytes, path, options.units ? *options.units : LengthUnit::millimetre);
     } else {
-      out = read_with_assimp(path, "ASCII STL", bytes, scale, options);
+      out = read_ascii_stl(bytes, path, options.units ? *options.units : LengthUnit::millimetre, options.object);
       if (bytes.size() >= 84)
         out.info.notes.push_back("ASCII STL (size " + std::to_string(bytes.size()) + " is not 84 + 50 x the count at byte 80)");
     }
+  } else if (ext == ".off") {
+    out = read_off(bytes, path, options.units ? *options.units : LengthUnit::millimetre);
   } else {
-    const std::string fmt = ext == ".obj" ? "OBJ" : ext == ".ply" ? "PLY" : ext == ".off" ? "OFF" : "3MF";
-    out = read_with_assimp(path, fmt, bytes, scale, options);
+    const std::string fmt = ext == ".obj" ? "OBJ" : ext == ".ply" ? "PLY" : "3MF";
+    if (ext == ".ply") detail::check_ply_header(bytes, path);
+    out = read_with_assimp(path, fmt, scale, options);
   }
   out.info.unit = unit;
   out.info.metres_per_unit = scale;

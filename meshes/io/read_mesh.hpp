@@ -1,8 +1,11 @@
 #pragma once
 /// Reading triangle meshes from files into SI (metres).
 ///
-/// Formats: binary STL by a fast reader of our own; ASCII STL, OBJ, PLY, OFF and 3MF through
-/// assimp 5.2. A file is binary STL exactly when its size is 84 + 50·n bytes, n being the
+/// Formats: binary and ASCII STL and OFF by readers of our own; OBJ, PLY and 3MF through assimp
+/// 5.2, after checks of our own that keep known assimp failures away from it (a PLY header is
+/// parsed and its element counts checked against the file size; a 3MF package is opened with
+/// minizip, every part read to its end with its CRC-32 checked, and its root relationship must
+/// name a model part that exists): see meshes/io/format_precheck.hpp. A file is binary STL exactly when its size is 84 + 50·n bytes, n being the
 /// triangle count stored at byte 80 (SolidWorks writes binary files whose 80-byte header starts
 /// with "solid", so the first bytes prove nothing). A binary header that claims more (or fewer)
 /// triangles than the file holds is refused before anything is allocated.
@@ -94,6 +97,17 @@ MeshFile read_mesh(const std::string& path, const ReadOptions& options = {});
 /// Reads binary STL bytes (the whole file in memory) with the fast path; `name` is used in
 /// messages. Throws InputError as read_mesh() does. Exposed for tests and the benchmark.
 MeshFile read_binary_stl(const std::string& bytes, const std::string& name, LengthUnit unit);
+
+/// Reads ASCII STL text (the whole file in memory) with the reader of our own
+/// (meshes/io/ascii_stl.cpp: strict grammar, line numbers in errors, NaN/inf refused, several
+/// solids concatenated unless `object` names one). Throws InputError as read_mesh() does.
+MeshFile read_ascii_stl(const std::string& text, const std::string& name, LengthUnit unit,
+                        const std::string& object = "");
+
+/// Reads OFF text (Geomview's Object File Format) with the reader of our own
+/// (meshes/io/off.cpp: polygons split as fans and counted, indices and counts checked, line
+/// numbers in errors). Throws InputError as read_mesh() does.
+MeshFile read_off(const std::string& text, const std::string& name, LengthUnit unit);
 
 /// True when `size` bytes with header count `count` is a well-formed binary STL length
 /// (size == 84 + 50·count, computed without overflow).

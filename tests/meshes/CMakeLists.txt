@@ -5,5 +5,5 @@ blue_add_test(NAME test_meshes_export
   LIBS blue::meshes)
 # H3: reading, checks and repair (CGAL), primitives.
 blue_add_test(NAME test_meshes
-  SOURCES io/read_mesh.test.cpp cgal/mesh_checks.test.cpp primitives/primitives.test.cpp
-  LIBS blue::meshes)
+  SOURCES io/read_mesh.test.cpp io/format_precheck.test.cpp cgal/mesh_checks.test.cpp primitives/primitives.test.cpp
+  LIBS blue::meshes minizip)

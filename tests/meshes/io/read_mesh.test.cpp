@@ -70,7 +70,7 @@ TEST_CASE("read_mesh: a binary STL whose header starts with 'solid' is read as b
   CHECK(any_contains(f.info.notes, "header starts with 'solid'"));
 }
 
-TEST_CASE("read_mesh: ASCII STL goes through assimp with the same result", "[meshes][io]") {
+TEST_CASE("read_mesh: ASCII STL is read by its own parser into the same mesh", "[meshes][io]") {
   const TriangleMesh s = make_sphere(0.01, 12);
   const std::string p = write("sphere.stl", test::ascii_stl_text(s, 1e-3));
   const MeshFile f = read_mesh(p);

@@ -1,0 +1,40 @@
+#pragma once
+/// Checks of our own that run before a file is handed to assimp (meshes/io/read_mesh.cpp), so
+/// that malformed input is refused with a clear InputError instead of reaching the known
+/// failures of assimp 5.2 that fuzzing found (tools/fuzz/crashes/mesh/):
+///  - PLY: a header that is not followed by a line break after `end_header` makes assimp's PLY
+///    importer loop for ever; element counts that the file cannot hold make it allocate them.
+///  - 3MF: a part with a bad CRC-32, a declared size that differs from its content, a file name
+///    of 256 characters or more, or a root relationship naming a part that is missing or empty
+///    reach `ai_assert` in assimp's zip and 3MF code, which aborts the process.
+/// Not part of the public API (tests and the fuzz harness include it).
+#include <cstdint>
+#include <string>
+
+namespace blue::meshes::detail {
+
+/// What check_ply_header found.
+struct PlyHeader {
+  std::string format;            ///< "ascii", "binary_little_endian" or "binary_big_endian"
+  std::uint64_t vertices = 0;    ///< count of `element vertex`
+  std::uint64_t faces = 0;       ///< count of `element face`
+  std::size_t header_bytes = 0;  ///< bytes up to and including the line break after end_header
+};
+
+/// Parses the PLY header of `bytes` (the whole file) by the grammar of Turk's PLY format:
+/// `ply`, `format <ascii|binary_little_endian|binary_big_endian> 1.0`, then `comment`,
+/// `obj_info`, `element <name> <count>`, `property <type> <name>` and `property list <type>
+/// <type> <name>` lines, then `end_header` and a line break (LF or CR LF). Requires an element
+/// `vertex` with properties x, y, z and an element `face` with a list property, and refuses
+/// element counts that the bytes after the header cannot hold (each binary value takes its size,
+/// each ASCII value at least 2 characters). Throws InputError "<path>: PLY header line N: ...".
+PlyHeader check_ply_header(const std::string& bytes, const std::string& path);
+
+/// Opens the 3MF package `path` with minizip and reads every part to its end: refuses (InputError
+/// naming the part) a part whose CRC-32 or size disagrees with its directory entry, a name of
+/// 256 or more characters or with `\`, `./` or `/../` in it, more than `max_expanded_bytes` in
+/// all once expanded (zip bombs), a package without `_rels/.rels`, and a root relationship (type
+/// .../3dmanufacturing/2013/01/3dmodel) whose target is missing, empty, or not a plain path.
+void check_3mf_package(const std::string& path, std::uint64_t max_expanded_bytes = 4ull << 30);
+
+}  // namespace blue::meshes::detail
