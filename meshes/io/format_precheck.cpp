@@ -62,6 +62,10 @@ PlyHeader check_ply_header(const std::string& bytes, const std::string& path) {
     bool has_list = false;
   };
   std::vector<Element> elements;
+  auto kind_of = [](const std::string& t) {
+    if (t == "float" || t == "float32" || t == "double" || t == "float64") return 'f';
+    return t[0] == 'u' ? 'u' : 'i';
+  };
   std::string line;
   bool br = false;
   if (!next_line(line, br) || line != "ply") fail("the file must start with a line 'ply'");
@@ -93,6 +97,7 @@ PlyHeader check_ply_header(const std::string& bytes, const std::string& path) {
         fail("element '" + w[1] + "' count '" + w[2] + "' is not a whole number below 10^12");
       e.count = std::stoull(w[2]);
       elements.push_back(e);
+      h.elements.push_back({e.name, e.count, {}});
       continue;
     }
     if (w[0] == "property") {
@@ -105,6 +110,14 @@ PlyHeader check_ply_header(const std::string& bytes, const std::string& path) {
           fail("a list count must have an integer type, found '" + w[2] + "'");
         e.min_bytes += ascii ? 2 : static_cast<std::uint64_t>(cs);
         e.has_list = true;
+        PlyProperty p;
+        p.name = w[4];
+        p.list = true;
+        p.count_kind = kind_of(w[2]);
+        p.count_size = cs;
+        p.kind = kind_of(w[3]);
+        p.size = ply_type_size(w[3]);
+        h.elements.back().properties.push_back(p);
         continue;
       }
       if (w.size() != 3) fail("expected 'property <type> <name>' or 'property list <type> <type> <name>', found '" + line + "'");
@@ -112,6 +125,11 @@ PlyHeader check_ply_header(const std::string& bytes, const std::string& path) {
       if (!s) fail("unknown property type '" + w[1] + "'");
       e.min_bytes += ascii ? 2 : static_cast<std::uint64_t>(s);
       e.scalars.push_back(w[2]);
+      PlyProperty p;
+      p.name = w[2];
+      p.kind = kind_of(w[1]);
+      p.size = s;
+      h.elements.back().properties.push_back(p);
       continue;
     }
     fail("unknown header keyword '" + w[0] + "' (expected comment, obj_info, element, property or end_header)");

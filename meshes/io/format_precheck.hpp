@@ -9,12 +9,33 @@
 ///    reach `ai_assert` in assimp's zip and 3MF code, which aborts the process.
 /// Not part of the public API (tests and the fuzz harness include it).
 #include <cstdint>
+
+#include "meshes/io/read_mesh.hpp"
 #include <string>
+#include <vector>
 
 namespace blue::meshes::detail {
 
+/// One property of a PLY element: a scalar, or a list (a count, then that many items).
+struct PlyProperty {
+  std::string name;
+  char kind = 'f';        ///< 'i' signed integer, 'u' unsigned integer, 'f' floating point
+  int size = 4;           ///< bytes of the scalar or of each list item
+  bool list = false;
+  char count_kind = 'u';  ///< list count type ('i' or 'u')
+  int count_size = 1;     ///< bytes of the list count
+};
+
+/// One `element` of a PLY header with its properties, in file order.
+struct PlyElement {
+  std::string name;
+  std::uint64_t count = 0;
+  std::vector<PlyProperty> properties;
+};
+
 /// What check_ply_header found.
 struct PlyHeader {
+  std::vector<PlyElement> elements;  ///< in file order (the body stores them in this order)
   std::string format;            ///< "ascii", "binary_little_endian" or "binary_big_endian"
   std::uint64_t vertices = 0;    ///< count of `element vertex`
   std::uint64_t faces = 0;       ///< count of `element face`
@@ -29,6 +50,13 @@ struct PlyHeader {
 /// element counts that the bytes after the header cannot hold (each binary value takes its size,
 /// each ASCII value at least 2 characters). Throws InputError "<path>: PLY header line N: ...".
 PlyHeader check_ply_header(const std::string& bytes, const std::string& path);
+
+/// Reads a PLY file (ASCII, binary little- or big-endian) whose header check_ply_header accepted:
+/// vertex x, y, z and face vertex_indices (or vertex_index, or the face's only list), all other
+/// elements and properties skipped; polygons split as fans (meshes/io/polygon_fan.hpp). assimp
+/// 5.2's PLY importer leaked and aborted on malformed files (tools/fuzz/crashes/mesh/*ply*), so
+/// PLY is read here. Throws InputError naming the element, instance and property.
+MeshFile read_ply(const std::string& bytes, const std::string& path, double metres_per_unit);
 
 /// Opens the 3MF package `path` with minizip and reads every part to its end: refuses (InputError
 /// naming the part) a part whose CRC-32 or size disagrees with its directory entry, a name of

@@ -14,6 +14,7 @@
 #include <vector>
 
 #include "analysis/input_error.hpp"
+#include "meshes/io/polygon_fan.hpp"
 #include "meshes/io/read_mesh.hpp"
 
 namespace blue::meshes {
@@ -123,29 +124,7 @@ MeshFile read_off(const std::string& text, const std::string& name, LengthUnit u
       if (i >= nv) lines.fail("face " + std::to_string(f) + " uses vertex " + std::to_string(i) + " of " + std::to_string(nv) + " (indices start at 0)");
       poly.push_back(static_cast<int>(i));
     }
-    if (k < 3) {
-      ++info.dropped_points_lines;
-      continue;
-    }
-    if (k > 3) {
-      ++info.polygons_triangulated;
-      // Planarity: corner distances from the Newell-normal plane vs the polygon's size.
-      Eigen::Vector3d n = Eigen::Vector3d::Zero(), ctr = Eigen::Vector3d::Zero();
-      for (std::size_t a = 0; a < poly.size(); ++a) {
-        const Eigen::Vector3d p = out.mesh.V.row(poly[a]).transpose(), q = out.mesh.V.row(poly[(a + 1) % poly.size()]).transpose();
-        n += Eigen::Vector3d((p.y() - q.y()) * (p.z() + q.z()), (p.z() - q.z()) * (p.x() + q.x()), (p.x() - q.x()) * (p.y() + q.y()));
-        ctr += p;
-      }
-      ctr /= static_cast<double>(poly.size());
-      double size = 0, off = 0;
-      for (int i : poly) {
-        const Eigen::Vector3d d = out.mesh.V.row(i).transpose() - ctr;
-        size = std::max(size, d.norm());
-        if (n.norm() > 0) off = std::max(off, std::abs(d.dot(n)) / n.norm());
-      }
-      if (off > 1e-9 * size) ++info.nonplanar_polygons;
-    }
-    for (std::size_t c = 1; c + 1 < poly.size(); ++c) tris.emplace_back(poly[0], poly[c], poly[c + 1]);
+    detail::add_polygon_fan(out.mesh.V, poly, tris, info);
   }
   if (tris.empty()) throw InputError(name + ": OFF file with no faces of three or more corners: no triangles");
   out.mesh.F.resize(static_cast<Eigen::Index>(tris.size()), 3);

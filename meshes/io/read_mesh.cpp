@@ -241,6 +241,31 @@ MeshFile read_with_assimp(const std::string& path, const std::string& format,
   if (!scene || !scene->mRootNode)
     fail(path, std::string("cannot import as ") + format + ": " + importer.GetErrorString());
 
+  // assimp does not check what it returns: a face index past its mesh's vertices (a binary PLY
+  // can hold any) would be read out of bounds below. Refuse such files first.
+  for (unsigned m = 0; m < scene->mNumMeshes; ++m) {
+    const aiMesh* mesh = scene->mMeshes[m];
+    if (!mesh || (mesh->mNumFaces && !mesh->mFaces) || (mesh->mNumVertices && !mesh->mVertices))
+      fail(path, std::string("cannot import as ") + format + ": a mesh without its face or vertex data");
+    unsigned types = 0;  // the primitive types the faces really have
+    for (unsigned f = 0; f < mesh->mNumFaces; ++f) {
+      const aiFace& face = mesh->mFaces[f];
+      if (face.mNumIndices == 0 || !face.mIndices) fail(path, "face " + std::to_string(f) + " has no indices");
+      types |= face.mNumIndices == 1   ? aiPrimitiveType_POINT
+               : face.mNumIndices == 2 ? aiPrimitiveType_LINE
+               : face.mNumIndices == 3 ? aiPrimitiveType_TRIANGLE
+                                       : aiPrimitiveType_POLYGON;
+      for (unsigned k = 0; k < face.mNumIndices; ++k)
+        if (face.mIndices[k] >= mesh->mNumVertices)
+          fail(path, "face " + std::to_string(f) + " uses vertex " + std::to_string(face.mIndices[k]) + " of " +
+                         std::to_string(mesh->mNumVertices) + " (index out of range)");
+    }
+    // Importers can leave flags that disagree with the faces (a PLY with 'polygons' that are all
+    // triangles); assimp's triangulation then aborts in an ai_assert. The scene is this
+    // importer's own until it is destroyed, so correct the flags in place.
+    const_cast<aiMesh*>(mesh)->mPrimitiveTypes = types;
+  }
+
   // Count polygons (> 3 corners) and non-planar ones before triangulation.
   for (unsigned m = 0; m < scene->mNumMeshes; ++m) {
     const aiMesh* mesh = scene->mMeshes[m];
@@ -279,6 +304,7 @@ MeshFile read_with_assimp(const std::string& path, const std::string& format,
   std::function<void(const aiNode*, const aiMatrix4x4&)> walk = [&](const aiNode* node, const aiMatrix4x4& parent) {
     const aiMatrix4x4 X = parent * node->mTransformation;
     for (unsigned k = 0; k < node->mNumMeshes; ++k) {
+      if (node->mMeshes[k] >= scene->mNumMeshes) fail(path, "a node names mesh " + std::to_string(node->mMeshes[k]) + " of " + std::to_string(scene->mNumMeshes));
       const aiMesh* mesh = scene->mMeshes[node->mMeshes[k]];
       const std::string mesh_name = mesh->mName.length ? mesh->mName.C_Str() : node->mName.C_Str();
       const std::string node_name = node->mName.C_Str();
@@ -387,9 +413,10 @@ MeshFile read_mesh(const std::string& path, const ReadOptions& options) {
     }
   } else if (ext == ".off") {
     out = read_off(bytes, path, options.units ? *options.units : LengthUnit::millimetre);
+  } else if (ext == ".ply") {
+    out = detail::read_ply(bytes, path, scale);
   } else {
-    const std::string fmt = ext == ".obj" ? "OBJ" : ext == ".ply" ? "PLY" : "3MF";
-    if (ext == ".ply") detail::check_ply_header(bytes, path);
+    const std::string fmt = ext == ".obj" ? "OBJ" : "3MF";
     out = read_with_assimp(path, fmt, scale, options);
   }
   out.info.unit = unit;

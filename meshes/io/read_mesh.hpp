@@ -1,11 +1,11 @@
 #pragma once
 /// Reading triangle meshes from files into SI (metres).
 ///
-/// Formats: binary and ASCII STL and OFF by readers of our own; OBJ, PLY and 3MF through assimp
-/// 5.2, after checks of our own that keep known assimp failures away from it (a PLY header is
-/// parsed and its element counts checked against the file size; a 3MF package is opened with
-/// minizip, every part read to its end with its CRC-32 checked, and its root relationship must
-/// name a model part that exists): see meshes/io/format_precheck.hpp. A file is binary STL exactly when its size is 84 + 50·n bytes, n being the
+/// Formats: binary and ASCII STL, OFF and PLY by readers of our own (assimp 5.2 hung, aborted,
+/// read out of bounds or leaked on malformed files of these formats: tools/fuzz/crashes/); OBJ
+/// and 3MF through assimp 5.2, a 3MF only after minizip has read every part of the package to
+/// its end with its CRC-32 checked and its root relationship names a model part that exists
+/// (meshes/io/format_precheck.hpp); assimp's output is checked (face indices in range) before use. A file is binary STL exactly when its size is 84 + 50·n bytes, n being the
 /// triangle count stored at byte 80 (SolidWorks writes binary files whose 80-byte header starts
 /// with "solid", so the first bytes prove nothing). A binary header that claims more (or fewer)
 /// triangles than the file holds is refused before anything is allocated.

@@ -229,3 +229,63 @@ TEST_CASE("OFF: bad indices, counts and numbers are refused with the line (assim
   refuse("COFF\n", "first line must be 'OFF'");
   refuse(head + "3 0 2 1\n99 0 1 3\n3 0 3 2\n3 1 2 3\n", "face 1 has 99 corners");
 }
+
+namespace {
+// Binary PLY of the unit tetrahedron (mm) in the given byte order.
+std::string binary_tetra_ply(bool big_endian) {
+  std::string s = std::string("ply\nformat ") + (big_endian ? "binary_big_endian" : "binary_little_endian") +
+                  " 1.0\nelement vertex 4\nproperty float x\nproperty float y\nproperty float z\nproperty uchar red\n"
+                  "element face 4\nproperty list uchar int vertex_indices\nend_header\n";
+  auto put = [&](const void* p, int n) {
+    const char* c = static_cast<const char*>(p);
+    for (int i = 0; i < n; ++i) s += c[big_endian ? n - 1 - i : i];
+  };
+  const float v[4][3] = {{0, 0, 0}, {1, 0, 0}, {0, 1, 0}, {0, 0, 1}};
+  for (const auto& p : v) {
+    for (float x : p) put(&x, 4);
+    s += '\x7f';  // red
+  }
+  const int f[4][3] = {{0, 2, 1}, {0, 1, 3}, {0, 3, 2}, {1, 2, 3}};
+  for (const auto& t : f) {
+    s += '\x03';
+    for (int i : t) put(&i, 4);
+  }
+  return s;
+}
+}  // namespace
+
+TEST_CASE("PLY: binary little- and big-endian tetrahedra read by our own parser give 1/6 mm^3", "[meshes][io]") {
+  for (bool big : {false, true}) {
+    const MeshFile m = read_mesh(write(big ? "be.ply" : "le.ply", binary_tetra_ply(big)));
+    CHECK(m.info.format == "PLY");
+    CHECK(m.mesh.triangle_count() == 4);
+    CHECK_THAT(check_mesh(m.mesh).volume, WithinRel(1e-9 / 6.0, 1e-9));
+  }
+}
+
+TEST_CASE("PLY: ASCII quads with extra properties and elements are read and split", "[meshes][io]") {
+  const std::string cube =
+      "ply\nformat ascii 1.0\nelement vertex 8\nproperty double x\nproperty double y\nproperty double z\nproperty float nx\n"
+      "element face 6\nproperty uchar flags\nproperty list uchar uint vertex_indices\nelement edge 1\nproperty int vertex1\n"
+      "property int vertex2\nend_header\n"
+      "0 0 0 9\n1 0 0 9\n1 1 0 9\n0 1 0 9\n0 0 1 9\n1 0 1 9\n1 1 1 9\n0 1 1 9\n"
+      "0 4 0 3 2 1\n0 4 4 5 6 7\n0 4 0 1 5 4\n0 4 1 2 6 5\n0 4 2 3 7 6\n0 4 3 0 4 7\n0 1\n";
+  const MeshFile m = read_mesh(write("cube.ply", cube));
+  CHECK(m.mesh.triangle_count() == 12);
+  CHECK(m.info.polygons_triangulated == 6);
+  CHECK_THAT(check_mesh(m.mesh).volume, WithinRel(1e-9, 1e-12));
+}
+
+TEST_CASE("PLY: out-of-range indices and bad values are refused naming the face (assimp 5.2 accepted or aborted)", "[meshes][io][fuzz][errors]") {
+  for (const char* f : {"promise-assimp-ply-binary-face-index-out-of-range.ply", "abort-assimp-ply-triangulate-primitive-types.ply"})
+    CHECK_THROWS_AS(read_mesh(kCrashes + f), blue::InputError);
+  std::string t = kPlyTetra;
+  t.replace(t.find("3 1 2 3"), 7, "3 1 2 4");
+  CHECK_THROWS_WITH(read_mesh(write("idx.ply", t)), Contains("idx.ply: PLY face 3 property 'vertex_indices'") && Contains("vertex index 4 is outside 0..3"));
+  t = kPlyTetra;
+  t.replace(t.find("1 0 0\n"), 6, "1 x 0\n");
+  CHECK_THROWS_WITH(read_mesh(write("val.ply", t)), Contains("PLY vertex 1 property 'y'") && Contains("'x' is not a number"));
+  t = kPlyTetra;
+  t.replace(t.find("3 0 2 1"), 7, "2.5 0 2 1");
+  CHECK_THROWS_WITH(read_mesh(write("cnt.ply", t)), Contains("not a whole number"));
+}
