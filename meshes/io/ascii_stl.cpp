@@ -19,7 +19,7 @@
 
 #include "analysis/input_error.hpp"
 #include "meshes/io/read_mesh.hpp"
-#include "meshes/io/vertex_welder.hpp"
+#include "meshes/io/reader_common.hpp"
 
 namespace blue::meshes {
 namespace {
@@ -102,12 +102,8 @@ class Tokens {
 }  // namespace
 
 MeshFile read_ascii_stl(const std::string& text, const std::string& name, LengthUnit unit, const std::string& object) {
-  MeshFile out;
+  MeshFile out = detail::new_mesh_file(name, "ASCII STL", unit);
   MeshFileInfo& info = out.info;
-  info.path = name;
-  info.format = "ASCII STL";
-  info.unit = to_string(unit);
-  info.metres_per_unit = metres_per_unit(unit);
   // A facet takes at least ~60 characters; reserve from that (no allocation from a count).
   const std::size_t guess = text.size() / 60 + 1;
   detail::VertexWelder<std::uint64_t> weld(guess / 2 + 16);

@@ -53,7 +53,7 @@ PlyHeader check_ply_header(const std::string& bytes, const std::string& path);
 
 /// Reads a PLY file (ASCII, binary little- or big-endian) whose header check_ply_header accepted:
 /// vertex x, y, z and face vertex_indices (or vertex_index, or the face's only list), all other
-/// elements and properties skipped; polygons split as fans (meshes/io/polygon_fan.hpp). assimp
+/// elements and properties skipped; polygons split as fans (meshes/io/reader_common.hpp). assimp
 /// 5.2's PLY importer leaked and aborted on malformed files (tools/fuzz/crashes/mesh/*ply*), so
 /// PLY is read here. Throws InputError naming the element, instance and property.
 MeshFile read_ply(const std::string& bytes, const std::string& path, double metres_per_unit);

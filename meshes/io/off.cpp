@@ -14,7 +14,7 @@
 #include <vector>
 
 #include "analysis/input_error.hpp"
-#include "meshes/io/polygon_fan.hpp"
+#include "meshes/io/reader_common.hpp"
 #include "meshes/io/read_mesh.hpp"
 
 namespace blue::meshes {
@@ -72,12 +72,8 @@ bool parse(std::string_view w, T& v) {
 }  // namespace
 
 MeshFile read_off(const std::string& text, const std::string& name, LengthUnit unit) {
-  MeshFile out;
+  MeshFile out = detail::new_mesh_file(name, "OFF", unit);
   MeshFileInfo& info = out.info;
-  info.path = name;
-  info.format = "OFF";
-  info.unit = to_string(unit);
-  info.metres_per_unit = metres_per_unit(unit);
   Lines lines(text, name);
   std::string_view l;
   if (!lines.next(l) || l != "OFF")
@@ -126,18 +122,7 @@ MeshFile read_off(const std::string& text, const std::string& name, LengthUnit u
     }
     detail::add_polygon_fan(out.mesh.V, poly, tris, info);
   }
-  if (tris.empty()) throw InputError(name + ": OFF file with no faces of three or more corners: no triangles");
-  out.mesh.F.resize(static_cast<Eigen::Index>(tris.size()), 3);
-  for (std::size_t i = 0; i < tris.size(); ++i) out.mesh.F.row(static_cast<Eigen::Index>(i)) = tris[i].transpose();
-  info.triangles = tris.size();
-  info.file_vertices = static_cast<std::size_t>(nv);
-  info.merged_vertices = merge_identical_vertices(out.mesh);
-  info.objects.push_back("(unnamed): " + std::to_string(tris.size()) + " triangles");
-  if (info.polygons_triangulated)
-    info.notes.push_back("triangulated " + std::to_string(info.polygons_triangulated) + " polygons with more than 3 corners (fans)" +
-                         (info.nonplanar_polygons ? " (" + std::to_string(info.nonplanar_polygons) + " non-planar: their volume depends on the split)" : ""));
-  if (info.dropped_points_lines) info.notes.push_back("dropped " + std::to_string(info.dropped_points_lines) + " faces with fewer than 3 corners");
-  if (info.merged_vertices) info.notes.push_back("merged " + std::to_string(info.merged_vertices) + " bit-identical vertex copies");
+  detail::finish_polygon_mesh(out, tris);
   return out;
 }
 

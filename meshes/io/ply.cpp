@@ -10,7 +10,7 @@
 
 #include "analysis/input_error.hpp"
 #include "meshes/io/format_precheck.hpp"
-#include "meshes/io/polygon_fan.hpp"
+#include "meshes/io/reader_common.hpp"
 
 namespace blue::meshes::detail {
 namespace {
@@ -135,19 +135,8 @@ MeshFile read_ply(const std::string& bytes, const std::string& path, double metr
       if (is_face) add_polygon_fan(out.mesh.V, poly, tris, info);
     }
   }
-  if (tris.empty()) throw InputError(path + ": PLY file with no faces of three or more corners: no triangles");
-  out.mesh.F.resize(static_cast<Eigen::Index>(tris.size()), 3);
-  for (std::size_t i = 0; i < tris.size(); ++i) out.mesh.F.row(static_cast<Eigen::Index>(i)) = tris[i].transpose();
-  info.triangles = tris.size();
-  info.file_vertices = static_cast<std::size_t>(out.mesh.V.rows());
-  info.merged_vertices = merge_identical_vertices(out.mesh);
-  info.objects.push_back("(unnamed): " + std::to_string(tris.size()) + " triangles");
   info.notes.push_back("PLY " + h.format + ": " + std::to_string(h.vertices) + " vertices, " + std::to_string(h.faces) + " faces");
-  if (info.polygons_triangulated)
-    info.notes.push_back("triangulated " + std::to_string(info.polygons_triangulated) + " polygons with more than 3 corners (fans)" +
-                         (info.nonplanar_polygons ? " (" + std::to_string(info.nonplanar_polygons) + " non-planar: their volume depends on the split)" : ""));
-  if (info.dropped_points_lines) info.notes.push_back("dropped " + std::to_string(info.dropped_points_lines) + " faces with fewer than 3 corners");
-  if (info.merged_vertices) info.notes.push_back("merged " + std::to_string(info.merged_vertices) + " bit-identical vertex copies");
+  finish_polygon_mesh(out, tris);
   return out;
 }
 

@@ -18,7 +18,7 @@
 
 #include "analysis/input_error.hpp"
 #include "meshes/io/format_precheck.hpp"
-#include "meshes/io/vertex_welder.hpp"
+#include "meshes/io/reader_common.hpp"
 
 namespace blue::meshes {
 using detail::double_key;
@@ -152,12 +152,8 @@ std::size_t merge_identical_vertices(TriangleMesh& mesh) {
 }
 
 MeshFile read_binary_stl(const std::string& bytes, const std::string& name, LengthUnit unit) {
-  MeshFile out;
+  MeshFile out = detail::new_mesh_file(name, "binary STL", unit);
   MeshFileInfo& info = out.info;
-  info.path = name;
-  info.format = "binary STL";
-  info.unit = to_string(unit);
-  info.metres_per_unit = metres_per_unit(unit);
   const std::uint64_t size = bytes.size();
   if (size < 84) fail(name, "binary STL shorter than its 84-byte header (" + std::to_string(size) + " bytes)");
   std::uint32_t count;
