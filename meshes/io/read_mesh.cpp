@@ -411,8 +411,10 @@ MeshFile read_mesh(const std::string& path, const ReadOptions& options) {
     out = read_off(bytes, path, options.units ? *options.units : LengthUnit::millimetre);
   } else if (ext == ".ply") {
     out = detail::read_ply(bytes, path, scale);
+  } else if (ext == ".obj") {
+    out = read_obj(bytes, path, options.units ? *options.units : LengthUnit::millimetre, options.object);
   } else {
-    const std::string fmt = ext == ".obj" ? "OBJ" : "3MF";
+    const std::string fmt = "3MF";
     out = read_with_assimp(path, fmt, scale, options);
   }
   out.info.unit = unit;

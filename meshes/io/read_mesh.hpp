@@ -1,9 +1,9 @@
 #pragma once
 /// Reading triangle meshes from files into SI (metres).
 ///
-/// Formats: binary and ASCII STL, OFF and PLY by readers of our own (assimp 5.2 hung, aborted,
-/// read out of bounds or leaked on malformed files of these formats: tools/fuzz/crashes/); OBJ
-/// and 3MF through assimp 5.2, a 3MF only after minizip has read every part of the package to
+/// Formats: binary and ASCII STL, OBJ, OFF and PLY by readers of our own (assimp 5.2 hung,
+/// aborted, read out of bounds or leaked on malformed files of these formats:
+/// tools/fuzz/crashes/); 3MF through assimp 5.2, only after minizip has read every part of the package to
 /// its end with its CRC-32 checked and its root relationship names a model part that exists
 /// (meshes/io/format_precheck.hpp); assimp's output is checked (face indices in range) before use. A file is binary STL exactly when its size is 84 + 50·n bytes, n being the
 /// triangle count stored at byte 80 (SolidWorks writes binary files whose 80-byte header starts
@@ -18,7 +18,7 @@
 /// What the reader does to the data, and reports in MeshFileInfo::notes:
 ///  - vertices with bit-identical coordinates are merged (STL stores each triangle's corners
 ///    separately); this changes no volume, it only makes the topology visible to the checks;
-///  - polygons with more than three corners (OBJ quads) are triangulated by assimp and counted;
+///  - polygons with more than three corners (OBJ/OFF/PLY quads) are split as fans and counted;
 ///    non-planar ones are counted separately, since their triangulation picks a surface;
 ///  - the objects of a multi-object file are concatenated (each is listed with its name and
 ///    triangle count) unless ReadOptions::object selects one;
@@ -108,6 +108,12 @@ MeshFile read_ascii_stl(const std::string& text, const std::string& name, Length
 /// (meshes/io/off.cpp: polygons split as fans and counted, indices and counts checked, line
 /// numbers in errors). Throws InputError as read_mesh() does.
 MeshFile read_off(const std::string& text, const std::string& name, LengthUnit unit);
+
+/// Reads Wavefront OBJ text with the reader of our own (meshes/io/obj.cpp: v and f statements,
+/// objects by `o` or `g` name, polygons split as fans, indices checked, line numbers in errors).
+/// Throws InputError as read_mesh() does.
+MeshFile read_obj(const std::string& text, const std::string& name, LengthUnit unit,
+                  const std::string& object = "");
 
 /// True when `size` bytes with header count `count` is a well-formed binary STL length
 /// (size == 84 + 50·count, computed without overflow).

@@ -131,7 +131,7 @@ inline void finish_polygon_mesh(MeshFile& out, const std::vector<Eigen::Vector3i
   info.triangles = tris.size();
   info.file_vertices = static_cast<std::size_t>(out.mesh.V.rows());
   info.merged_vertices = merge_identical_vertices(out.mesh);
-  info.objects.push_back("(unnamed): " + std::to_string(tris.size()) + " triangles");
+  if (info.objects.empty()) info.objects.push_back("(unnamed): " + std::to_string(tris.size()) + " triangles");
   if (info.polygons_triangulated)
     info.notes.push_back("triangulated " + std::to_string(info.polygons_triangulated) +
                          " polygons with more than 3 corners (fans)" +

@@ -289,3 +289,33 @@ TEST_CASE("PLY: out-of-range indices and bad values are refused naming the face 
   t.replace(t.find("3 0 2 1"), 7, "2.5 0 2 1");
   CHECK_THROWS_WITH(read_mesh(write("cnt.ply", t)), Contains("not a whole number"));
 }
+
+TEST_CASE("OBJ: corner forms v, v/vt, v//vn, v/vt/vn and negative indices read by our own parser", "[meshes][io]") {
+  const std::string obj =
+      "# tetrahedron\nmtllib x.mtl\nv 0 0 0\nv 1 0 0\nv 0 1 0\nv 0 0 1 0.5 0.5 0.5\nvt 0 0\nvn 0 0 1\nusemtl a\ns off\n"
+      "f 1 3 2\nf 1/1 2/1 4/1\nf 1//1 4//1 3//1\nf -3/1/1 -2/1/1 -1/1/1\nl 1 2\n";
+  const MeshFile m = read_mesh(write("tetra_forms.obj", obj));
+  CHECK(m.info.format == "OBJ");
+  CHECK(m.mesh.triangle_count() == 4);
+  CHECK(m.info.dropped_points_lines == 1);
+  CHECK_THAT(check_mesh(m.mesh).volume, WithinRel(1e-9 / 6.0, 1e-9));
+}
+
+TEST_CASE("OBJ: bad indices and numbers are refused with the line (assimp 5.2 leaked on such files)", "[meshes][io][fuzz][errors]") {
+  CHECK_NOTHROW([] {
+    try {
+      (void)read_mesh(kCrashes + "leak-assimp-obj.obj");
+    } catch (const blue::InputError&) {
+    }
+  }());
+  auto refuse = [](const std::string& text, const std::string& what) {
+    CHECK_THROWS_WITH(read_obj(text, "bad.obj", LengthUnit::millimetre), Contains("bad.obj:") && Contains(what));
+  };
+  refuse("v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 4\n", "bad.obj:4: OBJ: 'f' uses vertex 4 but 3 vertices are defined so far");
+  refuse("v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 -4\n", "uses vertex -4");
+  refuse("v 0 0 0\nv 1 0 0\nv 0 1 0\nf 0 1 2\n", "'0' is not a vertex index");
+  refuse("v 0 0 0\nv 1 nan 0\n", "bad.obj:2: OBJ: vertex 2 has a non-finite coordinate (nan)");
+  refuse("v 0 0\n", "expected 3 coordinates");
+  refuse("v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 \\\n 3\n", "line continuations");
+  refuse("v 0 0 0\nv 1 0 0\nv 0 1 0\nl 1 2\n", "no faces of three or more corners");
+}
