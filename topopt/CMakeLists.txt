@@ -12,6 +12,7 @@ add_library(blue_topopt
   solver/linear_solver.cpp
   solver/direct_cholesky.cpp
   simp.cpp
+  symmetry.cpp
   problems/mbb.cpp
   problems/cantilever.cpp
   problems/shin.cpp

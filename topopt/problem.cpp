@@ -5,6 +5,7 @@
 #include <sstream>
 
 #include "analysis/input_error.hpp"
+#include "topopt/symmetry.hpp"
 
 namespace blue::topopt {
 
@@ -301,8 +302,34 @@ std::vector<std::int64_t> select_nodes(const Grid& g, const NodeSelection& s) {
   return out;
 }
 
+namespace {
+
+// The full structure of a problem on a mirrored grid (same description, unfolded grid).
+Problem unfolded_problem(const Problem& p) {
+  Problem full = p;
+  full.grid = p.grid.unfolded();
+  return full;
+}
+
+// Number of symmetry planes half-grid node (i, j, k) lies on.
+int planes_at(const Grid& g, int i, int j, int k) {
+  return (g.mirror[0] && i == g.nelx) + (g.mirror[1] && j == g.nely) + (g.is3d() && g.mirror[2] && k == g.nelz);
+}
+
+}  // namespace
+
 void validate(const Problem& p) {
   const Grid& g = p.grid;
+  if (g.mirrored()) {
+    if (!g.is3d() && g.mirror[2]) throw InputError("symmetry plane z: a 2D grid has no z axis");
+    require(g.nelx >= 1 && g.nely >= 1 && g.nelz >= 0, "symmetric half grid", g.nelx, "",
+            "must have at least one element along each axis");
+    const Problem full = unfolded_problem(p);
+    validate(full);
+    for (int a = 0; a < g.dim(); ++a)
+      if (g.mirror[static_cast<std::size_t>(a)]) check_mirror_symmetry(full, a);
+    return;
+  }
   require(g.nelx >= 2, "nelx", g.nelx, "", "must be >= 2");
   require(g.nely >= 2, "nely", g.nely, "", "must be >= 2");
   require(g.nelz >= 0, "nelz", g.nelz, "", "must be >= 1 for a 3D grid (0 for 2D)");
@@ -346,6 +373,22 @@ void validate(const Problem& p) {
 std::vector<char> fixed_dofs(const Problem& p) {
   const Grid& g = p.grid;
   const int d = g.dim();
+  if (g.mirrored()) {
+    // The full structure's supports on the kept half, plus a roller on every plane.
+    const Grid gf = g.unfolded();
+    const std::vector<char> ff = fixed_dofs(unfolded_problem(p));
+    std::vector<char> fixed(static_cast<std::size_t>(g.dof_count()), 0);
+    for (int k = 0; k <= (g.is3d() ? g.nelz : 0); ++k)
+      for (int i = 0; i <= g.nelx; ++i)
+        for (int j = 0; j <= g.nely; ++j) {
+          const std::int64_t n = g.node(i, j, k), nf = gf.node(i, j, k);
+          for (int a = 0; a < d; ++a) fixed[static_cast<std::size_t>(d * n + a)] = ff[static_cast<std::size_t>(d * nf + a)];
+          const int at[3] = {i == g.nelx, j == g.nely, k == g.nelz};
+          for (int a = 0; a < d; ++a)
+            if (g.mirror[static_cast<std::size_t>(a)] && at[a]) fixed[static_cast<std::size_t>(d * n + a)] = 1;
+        }
+    return fixed;
+  }
   std::vector<char> fixed(static_cast<std::size_t>(g.dof_count()), 0);
   for (const Support& s : p.supports)
     for (std::int64_t n : select_nodes(g, s.nodes)) {
@@ -359,6 +402,21 @@ std::vector<char> fixed_dofs(const Problem& p) {
 Eigen::MatrixXd load_matrix(const Problem& p) {
   const Grid& g = p.grid;
   const int d = g.dim();
+  if (g.mirrored()) {
+    // The full structure's nodal forces on the kept half; a node on a plane carries half of
+    // its force per plane (the other half acts on the mirror image).
+    const Grid gf = g.unfolded();
+    const Eigen::MatrixXd Ff = load_matrix(unfolded_problem(p));
+    Eigen::MatrixXd F = Eigen::MatrixXd::Zero(g.dof_count(), Ff.cols());
+    for (int k = 0; k <= (g.is3d() ? g.nelz : 0); ++k)
+      for (int i = 0; i <= g.nelx; ++i)
+        for (int j = 0; j <= g.nely; ++j) {
+          const std::int64_t n = g.node(i, j, k), nf = gf.node(i, j, k);
+          const double share = std::ldexp(1.0, -planes_at(g, i, j, k));
+          for (int a = 0; a < d; ++a) F.row(d * n + a) = share * Ff.row(d * nf + a);
+        }
+    return F;
+  }
   Eigen::MatrixXd F = Eigen::MatrixXd::Zero(g.dof_count(), static_cast<Eigen::Index>(p.load_cases.size()));
   for (std::size_t l = 0; l < p.load_cases.size(); ++l)
     for (const Load& ld : p.load_cases[l].loads) {

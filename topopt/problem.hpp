@@ -19,6 +19,7 @@
 /// h = 1 m, thickness 1 m, E = 1 Pa and a 1 N load, so their compliance [J] has top88's numbers.
 #include <Eigen/Core>
 
+#include <array>
 #include <cmath>
 #include <cstdint>
 #include <string>
@@ -32,6 +33,13 @@ struct Grid {
   int nely = 0;       ///< elements along y [-], >= 2
   int nelz = 0;       ///< elements along z [-], 0 for a 2D grid, else >= 1
   double h = NAN;     ///< element edge length [m], > 0 (required)
+  /// Symmetry planes (topopt/symmetry.hpp): mirror[a] true means this grid is the lower half
+  /// (along axis a: 0 x, 1 y, 2 z) of a structure that is mirror-symmetric about the plane at
+  /// this grid's max side along a (the full structure's mid-plane). A Problem on such a grid
+  /// keeps the FULL structure's supports, loads and passive shapes; fixed_dofs(), load_matrix()
+  /// and the density filter then give the half's (a roller on the plane, halved loads on it,
+  /// filter neighbours mirrored across it). Default: no plane.
+  std::array<bool, 3> mirror{{false, false, false}};
 
   /// True for a hexahedral (3D) grid.
   bool is3d() const { return nelz > 0; }
@@ -63,6 +71,17 @@ struct Grid {
   Eigen::Vector3d element_centre(std::int64_t e) const;
   /// Size of the domain [m]: (nelx h, nely h, nelz h) (z = 0 in 2D).
   Eigen::Vector3d extent() const { return Eigen::Vector3d(nelx * h, nely * h, nelz * h); }
+  /// True if any symmetry plane is set (see `mirror`).
+  bool mirrored() const { return mirror[0] || mirror[1] || mirror[2]; }
+  /// The full structure's grid: the element count doubled along every mirrored axis, no planes.
+  Grid unfolded() const {
+    Grid g = *this;
+    if (mirror[0]) g.nelx *= 2;
+    if (mirror[1]) g.nely *= 2;
+    if (mirror[2]) g.nelz *= 2;
+    g.mirror = {{false, false, false}};
+    return g;
+  }
 };
 
 /// Isotropic linear-elastic material of the solid phase and the modified-SIMP void stiffness.
@@ -165,6 +184,12 @@ struct Problem {
   std::vector<std::string> notes;    ///< assumptions made when building it (for reports)
 };
 
+/// On a mirrored grid (Grid::mirror) the supports, loads and passive shapes describe the full
+/// structure: validate() checks them on Grid::unfolded() and checks that they are mirror-
+/// symmetric about every plane (check_mirror_symmetry in topopt/symmetry.hpp); fixed_dofs()
+/// and load_matrix() are the full structure's restricted to the half, plus the normal
+/// component held on each plane, with the forces on a plane node halved per plane.
+///
 /// Throws InputError naming the field, value and rule for: nelx or nely < 2, nelz < 0, h not
 /// finite and > 0, E <= 0, nu outside (-1, 0.5), Emin ratio outside (0, 1), thickness <= 0 (2D),
 /// no support, no load case, a weight <= 0, a non-finite force, a passive shape or a node

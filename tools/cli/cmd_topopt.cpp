@@ -21,6 +21,7 @@
 #include "topopt/problems/mbb.hpp"
 #include "topopt/problems/shin.hpp"
 #include "topopt/simp.hpp"
+#include "topopt/symmetry.hpp"
 
 namespace blue::cli {
 namespace {
@@ -44,6 +45,7 @@ struct TopoptArgs {
   double stl_threshold = 0.5;
   int smooth = 0;
   bool ascii = false, json = false, quiet = false;
+  std::vector<std::string> symmetry;  // --symmetry x|y|z (repeatable, comma lists)
   // Which options the user gave (the shin takes the design's values otherwise).
   CLI::Option *o_nelx = nullptr, *o_nely = nullptr, *o_nelz = nullptr, *o_volfrac = nullptr, *o_penal = nullptr,
               *o_rmin = nullptr, *o_filter = nullptr, *o_ft = nullptr;
@@ -100,7 +102,32 @@ Problem build_problem(const TopoptArgs& a, std::optional<analysis::ShinSpec>& sh
 
 void run_topopt(const TopoptArgs& a, Cli& cli) {
   std::optional<analysis::ShinSpec> shin;
-  const Problem problem = build_problem(a, shin);
+  const Problem full_problem = build_problem(a, shin);
+  // --symmetry: solve the half (quarter, eighth) and report the full structure (topopt/symmetry.hpp).
+  const std::vector<int> sym_axes = parse_symmetry_axes(a.symmetry, a.three_d);
+  if (shin) {  // the shin's counts follow from --nelx: say which --nelx gives even ones
+    for (int ax : sym_axes) {
+      const Grid& g = full_problem.grid;
+      const int n = ax == 0 ? g.nelx : (ax == 1 ? g.nely : g.nelz);
+      if (n % 2 == 0) continue;
+      std::string hint;
+      for (int nx = g.nelx + 1; nx <= 4 * g.nelx + 8 && hint.empty(); ++nx) {
+        const Grid t = shin_problem(*shin, a.three_d, nx).grid;
+        bool even = true;
+        for (int q : sym_axes) even = even && (q == 0 ? t.nelx : (q == 1 ? t.nely : t.nelz)) % 2 == 0;
+        if (even) hint = fmt::format("; e.g. --nelx {} gives {} x {}{} elements", nx, t.nelx, t.nely,
+                                     t.is3d() ? fmt::format(" x {}", t.nelz) : std::string());
+      }
+      throw InputError(fmt::format("--symmetry {}: the shin's grid has {} = {} elements along {} ({:.4g} mm elements), "
+                                   "an odd count; the mirror plane at mid-{} needs an even one{}",
+                                   axis_name(ax), ax == 0 ? "nelx" : (ax == 1 ? "nely" : "nelz"), n, axis_name(ax),
+                                   g.h * 1e3, axis_name(ax), hint));
+    }
+  }
+  const Problem problem = sym_axes.empty() ? full_problem : halve_by_symmetry(full_problem, sym_axes);
+  const double sym_factor = symmetry_factor(problem.grid);
+  std::string sym_text;
+  for (int ax : sym_axes) sym_text += std::string(sym_text.empty() ? "" : ",") + axis_name(ax);
   SimpOptions o;
   o.volfrac = a.volfrac;
   o.penal = a.penal;
@@ -127,22 +154,32 @@ void run_topopt(const TopoptArgs& a, Cli& cli) {
   if (!a.out.empty()) require_writable_dir(a.out, "--out", /*create=*/true);
   if (!a.stl.empty()) require_writable_dir(fs::path(a.stl).parent_path(), "--stl");
 
+  const Grid& fg = full_problem.grid;
   progress(a.quiet, fmt::format("blue topopt {}: {} on {} x {}{} elements ({:.4g} mm), volfrac {}, penal {}, rmin {:.4g}, "
                                 "filter {}, optimizer {}",
-                                a.three_d ? "3d" : "2d", problem.name, problem.grid.nelx, problem.grid.nely,
-                                problem.grid.is3d() ? fmt::format(" x {}", problem.grid.nelz) : std::string(),
-                                problem.grid.h * 1e3, o.volfrac, o.penal, o.rmin, to_string(o.filter),
+                                a.three_d ? "3d" : "2d", problem.name, fg.nelx, fg.nely,
+                                fg.is3d() ? fmt::format(" x {}", fg.nelz) : std::string(),
+                                fg.h * 1e3, o.volfrac, o.penal, o.rmin, to_string(o.filter),
                                 to_string(o.optimizer)));
+  if (!sym_axes.empty())
+    progress(a.quiet, fmt::format("symmetry {}: solving 1/{:g} of the part, {} x {}{} elements; compliance and volume "
+                                  "below are the full part's",
+                                  sym_text, sym_factor, problem.grid.nelx, problem.grid.nely,
+                                  problem.grid.is3d() ? fmt::format(" x {}", problem.grid.nelz) : std::string()));
   const bool quiet = a.quiet;
-  const SimpResult r = run_simp(problem, o, [quiet](const IterationRecord& it) {
+  const SimpResult r = unfold_result(run_simp(problem, o, [quiet, sym_factor](IterationRecord it) {
     if (quiet) return;
+    it.compliance *= sym_factor;  // the full part's
     std::string extra = std::isfinite(it.beta) ? fmt::format(" beta:{:5.1f}", it.beta) : std::string();
     if (it.linear_iterations > 0) extra += fmt::format(" cg:{:4d}", it.linear_iterations);
     progress(false, fmt::format(" It.:{:5d} Obj.:{:11.4f} Vol.:{:7.3f} ch.:{:7.3f}{} ({:.3f} s)", it.iteration,
                                 it.compliance, it.volume_fraction, it.change, extra, it.seconds));
-  });
+  }));
 
-  nlohmann::json j = to_json(r);
+  nlohmann::json j = to_json(r);  // r is the full part's (unfold_result)
+  j["symmetry"] = nlohmann::json::array();
+  for (int ax : sym_axes) j["symmetry"].push_back(axis_name(ax));
+  j["solved_elements"] = problem.grid.element_count();
   nlohmann::json outputs = nlohmann::json::array();
   if (!a.out.empty()) {
     const fs::path dir(a.out);
@@ -211,6 +248,11 @@ void add_common(CLI::App* c, TopoptArgs& a) {
   c->add_option("--beta-max", a.beta_max, "heaviside: final projection sharpness")->capture_default_str();
   c->add_option("--solver", a.solver, "auto | direct | mgcg (mgcg: 3D multigrid CG)")->capture_default_str();
   c->add_option("--out", a.out, "folder for density.png, density.csv, history.csv/.json, result.json");
+  c->add_option("--symmetry", a.symmetry,
+                "symmetry plane: x, y (or z in 3d) = the domain's MID-plane normal to that axis; repeat or "
+                "list (x,z). Solves the lower half (0 <= x <= nelx h/2) with a roller on the plane; the element "
+                "count along the axis must be even; an asymmetric problem is refused")
+      ->delimiter(',');
   c->add_flag("--json", a.json, "print the result as one JSON document on stdout");
   c->add_flag("--quiet", a.quiet, "no progress lines on stderr");
 }
@@ -236,7 +278,10 @@ void register_topopt(CLI::App& app, Cli& cli) {
       "section (density filter unless --filter/--ft is given).\n"
       "Example:\n"
       "  blue topopt 2d --problem mbb --nelx 150 --nely 50 --ft 2 --json\n"
-      "  blue topopt 2d --problem shin my-robot.yaml --nelx 80 --out shin/");
+      "  blue topopt 2d --problem shin my-robot.yaml --nelx 80 --out shin/\n"
+      "  blue topopt 2d --problem shin --symmetry x --json   (the shin is symmetric about x = width/2)\n"
+      "--symmetry: see `blue topopt 3d --help`; the built-in mbb (top88's half beam) and 2D cantilever\n"
+      "are not symmetric about a mid-plane and are refused.");
   c2->callback([a2, &cli] {
     a2->three_d = false;
     run_topopt(*a2, cli);
@@ -258,9 +303,18 @@ void register_topopt(CLI::App& app, Cli& cli) {
       "maxloop 200. --solver auto uses the direct solver on small grids and multigrid CG on large.\n"
       "The JSON adds elements, solver, linear_iterations and, with --stl, stl_triangles,\n"
       "stl_volume_mm3 and stl_closed.\n"
+      "--symmetry x|y|z (repeatable or x,z): the plane is the MID-plane of the full domain along that\n"
+      "axis (z = nelz h / 2); the lower half 0 <= z <= nelz h / 2 is solved with a roller (uz = 0) on\n"
+      "the plane, forces on plane nodes halved. Give the FULL problem's sizes (--nelz even). Reported\n"
+      "compliance, volume, density files and STL are the full part's (mirrored back); the JSON adds\n"
+      "symmetry (axes) and solved_elements (elements keeps the full count). Supports, loads and\n"
+      "passive shapes must be mirror images of themselves, else exit 2 naming the one that is not.\n"
+      "The cantilever is symmetric about z, the shin about x (and z when nelz is even).\n"
       "Example:\n"
       "  blue topopt 3d --problem cantilever --nelx 80 --nely 40 --nelz 40 --solver mgcg --json\n"
-      "  blue topopt 3d --problem shin --stl shin.stl");
+      "  blue topopt 3d --problem cantilever --symmetry z --json\n"
+      "  blue topopt 3d --problem shin --stl shin.stl\n"
+      "  blue topopt 3d --problem shin --symmetry x --stl shin.stl");
   c3->callback([a3, &cli] {
     a3->three_d = true;
     run_topopt(*a3, cli);

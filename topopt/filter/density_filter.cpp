@@ -32,6 +32,8 @@ void NeighbourhoodFilter::multiply(const Eigen::VectorXd& x, Eigen::VectorXd& ou
   const int nx = grid_.nelx, ny = grid_.nely, nz = grid_.is3d() ? grid_.nelz : 1;
   const std::size_t ns = w_.size();
   const std::int64_t layer = static_cast<std::int64_t>(nx) * ny;
+  // Symmetry planes (Grid::mirror) at the max sides: a neighbour beyond one is its mirror image.
+  const bool mx = grid_.mirror[0], my = grid_.mirror[1], mz = grid_.is3d() && grid_.mirror[2];
   out.resize(x.size());
 #pragma omp parallel for collapse(2) schedule(static) if (layer * nz > 50000)
   for (int k = 0; k < nz; ++k)
@@ -39,7 +41,10 @@ void NeighbourhoodFilter::multiply(const Eigen::VectorXd& x, Eigen::VectorXd& ou
       for (int row = 0; row < ny; ++row) {  // row = nely - 1 - j (top88's numbering)
         double s = 0.0;
         for (std::size_t q = 0; q < ns; ++q) {
-          const int k2 = k + dk_[q], i2 = i + di_[q], r2 = row + dj_[q];
+          int k2 = k + dk_[q], i2 = i + di_[q], r2 = row + dj_[q];
+          if (mz && k2 >= nz) k2 = 2 * nz - 1 - k2;
+          if (mx && i2 >= nx) i2 = 2 * nx - 1 - i2;
+          if (my && r2 < 0) r2 = -1 - r2;  // rows count from the top: the y plane is row -1/2
           if (k2 < 0 || k2 >= nz || i2 < 0 || i2 >= nx || r2 < 0 || r2 >= ny) continue;
           s += w_[q] * x[k2 * layer + static_cast<std::int64_t>(i2) * ny + r2];
         }

@@ -7,6 +7,8 @@
 /// ceil(rmin) - 1 elements along each axis (dist between element centres, in elements) and
 /// Hs_i = sum_j H_ij. The filter is applied as a stencil over the grid (no stored matrix):
 /// memory O(elements), summation in the same neighbour order as top88's sparse H.
+/// On a grid with symmetry planes (Grid::mirror) a neighbour beyond a plane is the mirror image
+/// of an element of the grid, so the filter of the half equals the full structure's filter.
 #include <Eigen/Core>
 
 #include <vector>

@@ -9,6 +9,7 @@
 #include "topopt/solver/direct_cholesky.hpp"
 #ifdef BLUE_HAVE_MGCG
 #include "topopt/solver/mgcg_hex8.hpp"
+#include "topopt/solver/mgcg_quad4.hpp"
 #endif
 
 namespace blue::topopt {
@@ -25,20 +26,21 @@ const char* to_string(SolverKind k) {
 namespace {
 
 #ifdef BLUE_HAVE_MGCG
-// The multigrid-CG backend (helper H7's MgcgHex8Solver) behind the LinearSolver interface.
+// A multigrid-CG solver (H7's MgcgHex8Solver in 3D, H8's MgcgQuad4Solver in 2D) behind the
+// LinearSolver interface: one CG solve per load case, each warm-started from U.
+template <typename Solver>
 class MgcgBackend final : public LinearSolver {
  public:
-  MgcgBackend(const Grid& g, const Eigen::MatrixXd& KE, const std::vector<char>& fixed, const LinearSolverOptions& o)
-      : solver_(g.nelx, g.nely, g.nelz, Eigen::Matrix<double, 24, 24>(KE), fixed, make_options(o)) {}
+  explicit MgcgBackend(Solver&& s) : solver_(std::move(s)) {}
   const char* name() const override { return "mgcg"; }
   LinearSolveStats solve(const Eigen::VectorXd& E, const Eigen::MatrixXd& F, Eigen::MatrixXd& U) override {
     LinearSolveStats st;
     if (U.rows() != F.rows() || U.cols() != F.cols()) U = Eigen::MatrixXd::Zero(F.rows(), F.cols());
     for (Eigen::Index l = 0; l < F.cols(); ++l) {
-      Eigen::VectorXd u = U.col(l);
-      const Eigen::VectorXd f = F.col(l);
-      const MgcgStats s = solver_.solve(E, f, u);
-      U.col(l) = u;
+      u_ = U.col(l);
+      f_ = F.col(l);
+      const MgcgStats s = solver_.solve(E, f_, u_);
+      U.col(l) = u_;
       st.iterations += s.iterations;
       st.relative_residual = std::max(st.relative_residual, s.relative_residual);
       st.converged = st.converged && s.converged;
@@ -47,16 +49,25 @@ class MgcgBackend final : public LinearSolver {
   }
 
  private:
-  static MgcgOptions make_options(const LinearSolverOptions& o) {
-    MgcgOptions m;
-    m.rtol = o.rtol;
-    m.max_iterations = o.max_iterations;
-    m.threads = o.threads;
-    return m;
-  }
-  MgcgHex8Solver solver_;
+  Solver solver_;
+  Eigen::VectorXd u_, f_;
 };
+
+template <typename Options>
+Options mgcg_options(const LinearSolverOptions& o) {
+  Options m;
+  m.rtol = o.rtol;
+  m.max_iterations = o.max_iterations;
+  m.threads = o.threads;
+  return m;
+}
 #endif
+
+// 2D grids from this many elements solve faster with mgcg than with the direct solver
+// (measured with tools/bench/topopt --2d --grid: mgcg was faster from 8x4 up; below 1000
+// elements the direct solve takes well under a millisecond and is exact, which finite-difference
+// gradient checks and exact mirror symmetry of small test designs rely on).
+constexpr std::int64_t kMgcg2dMinElements = 1000;
 
 }  // namespace
 
@@ -64,6 +75,7 @@ SolverKind resolve_solver_kind(const Grid& g, SolverKind requested) {
   if (requested != SolverKind::automatic) return requested;
 #ifdef BLUE_HAVE_MGCG
   if (g.is3d() && g.element_count() >= 64) return SolverKind::mgcg;
+  if (!g.is3d() && g.element_count() >= kMgcg2dMinElements) return SolverKind::mgcg;
 #endif
   (void)g;
   return SolverKind::direct;
@@ -73,9 +85,12 @@ std::unique_ptr<LinearSolver> make_linear_solver(const Grid& g, const ElementDof
                                                  const std::vector<char>& fixed, const LinearSolverOptions& o) {
   const SolverKind k = resolve_solver_kind(g, o.kind);
   if (k == SolverKind::mgcg) {
-    if (!g.is3d()) throw InputError("--solver mgcg: the multigrid solver is for 3D grids; use direct in 2D");
 #ifdef BLUE_HAVE_MGCG
-    return std::make_unique<MgcgBackend>(g, KE, fixed, o);
+    if (g.is3d())
+      return std::make_unique<MgcgBackend<MgcgHex8Solver>>(MgcgHex8Solver(
+          g.nelx, g.nely, g.nelz, Eigen::Matrix<double, 24, 24>(KE), fixed, mgcg_options<MgcgOptions>(o)));
+    return std::make_unique<MgcgBackend<MgcgQuad4Solver>>(MgcgQuad4Solver(
+        g.nelx, g.nely, Eigen::Matrix<double, 8, 8>(KE), fixed, mgcg_options<MgcgQuad4Options>(o)));
 #else
     throw InputError("--solver mgcg: this build has no multigrid solver (topopt/solver/mgcg_hex8.cpp); use direct");
 #endif
@@ -101,7 +116,8 @@ std::uint64_t estimate_memory_bytes(const Grid& g, SolverKind kind, int load_cas
     bytes += nel * pairs * 4 + ndof * per_row * 12 + nel * pairs * 16 * 0.5 + nnzL * 12 * 1.3;
   } else {
 #ifdef BLUE_HAVE_MGCG
-    bytes += static_cast<double>(MgcgHex8Solver::estimate_memory_bytes(g.nelx, g.nely, std::max(1, g.nelz)));
+    if (g.is3d()) bytes += static_cast<double>(MgcgHex8Solver::estimate_memory_bytes(g.nelx, g.nely, g.nelz));
+    else bytes += static_cast<double>(MgcgQuad4Solver::estimate_memory_bytes(g.nelx, g.nely));
 #else
     bytes += ndof * 8 * 12 + nel * 8 * 4;
 #endif

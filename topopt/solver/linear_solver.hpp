@@ -1,7 +1,7 @@
 #pragma once
 /// The one thing the optimizer asks of a linear solver: given the Young's modulus of every
 /// element, solve K(E) U = F for every load case. Which backend runs (a direct sparse Cholesky
-/// here, geometric-multigrid CG in 3D, a distributed one later) is chosen once, by
+/// here, geometric-multigrid CG in 2D and 3D, a distributed one later) is chosen once, by
 /// `make_linear_solver`; topopt/simp.cpp never knows which.
 ///
 /// The stiffness is K(E) = sum_e E_e KE (KE the unit-modulus element stiffness of
@@ -20,9 +20,12 @@ namespace blue::topopt {
 
 /// Which backend `make_linear_solver` builds.
 enum class SolverKind {
-  automatic,  ///< direct in 2D; mgcg in 3D (>= 64 elements) when built, else direct
-  direct,     ///< sparse Cholesky (Eigen SimplicialLLT, AMD ordering, symbolic analysis once)
-  mgcg,       ///< 3D only: CG preconditioned by geometric multigrid (topopt/solver/mgcg_hex8.hpp)
+  automatic,  ///< when the multigrid solver is built: mgcg in 3D from 64 elements and in 2D from
+              ///< 1000 elements (mgcg was faster at every size measured on mbb; below 1000 the
+              ///< direct solve is sub-millisecond and exact), else direct
+  direct,     ///< sparse Cholesky (CHOLMOD or Eigen SimplicialLLT, symbolic analysis once): the reference
+  mgcg,       ///< CG preconditioned by geometric multigrid: topopt/solver/mgcg_hex8.hpp (3D) and
+              ///< topopt/solver/mgcg_quad4.hpp (2D); stops at LinearSolverOptions::rtol
 };
 
 /// "direct" / "mgcg" / "auto".
@@ -33,7 +36,7 @@ struct LinearSolverOptions {
   SolverKind kind = SolverKind::automatic;
   double rtol = 1e-8;        ///< relative residual |f - K u| / |f| to stop CG at [-]
   int max_iterations = 500;  ///< CG iteration cap per solve [-]
-  int threads = 0;           ///< 0: all cores
+  int threads = 0;           ///< 0: all cores (mgcg: one thread for grids under 20000 elements)
 };
 
 /// What one call of solve() did.
@@ -58,7 +61,7 @@ class LinearSolver {
 
 /// Builds the backend named in `options` (automatic: see SolverKind). `KE` is the unit-modulus
 /// element stiffness, `fixed` the per-dof support flags (fixed_dofs()). Throws InputError for
-/// mgcg on a 2D grid, or mgcg when the multigrid backend is not built.
+/// mgcg when the multigrid backend is not built.
 std::unique_ptr<LinearSolver> make_linear_solver(const Grid& grid, const ElementDofs& edof,
                                                  const Eigen::MatrixXd& KE, const std::vector<char>& fixed,
                                                  const LinearSolverOptions& options);

@@ -7,6 +7,7 @@
 
 #include "analysis/input_error.hpp"
 #include "topopt/solver/mg/band_cholesky.hpp"
+#include "topopt/solver/mg/common.hpp"
 #include "topopt/solver/mg/kernels.hpp"
 
 #include <Eigen/Eigenvalues>
@@ -133,25 +134,8 @@ BandOrder make_band_order(const Grid& g) {
   b.bw = std::min(b.dofs - 1, 3 * reach + 2);
   return b;
 }
-
-int hardware_threads() {
-#ifdef _OPENMP
-  return std::max(1, omp_get_num_procs());
-#else
-  return 1;
-#endif
-}
-
-void check_options(const MgcgOptions& o) {
-  require(o.rtol > 0 && o.rtol < 1, "mgcg.rtol", o.rtol, "", "must be in (0, 1)");
-  require(o.max_iterations >= 1, "mgcg.max_iterations", o.max_iterations, "", "must be >= 1");
-  require(o.levels >= 0, "mgcg.levels", o.levels, "", "must be >= 0 (0 = auto)");
-  require(o.threads >= 0, "mgcg.threads", o.threads, "", "must be >= 0 (0 = all cores)");
-  require(o.smoother_degree >= 1 && o.smoother_degree <= 8, "mgcg.smoother_degree",
-          o.smoother_degree, "", "must be in 1..8");
-  require(o.chebyshev_ratio > 1, "mgcg.chebyshev_ratio", o.chebyshev_ratio, "", "must be > 1");
-  require(o.coarse_work > 0, "mgcg.coarse_work", o.coarse_work, "", "must be > 0");
-}
+using mg::check_options;
+using mg::hardware_threads;
 
 void check_dims(int nelx, int nely, int nelz) {
   require(nelx >= 1, "mgcg nelx", nelx, "elements", "must be >= 1");
@@ -170,52 +154,6 @@ struct LevelBytes {
 constexpr int kFineVectors = 12;    // x b res d t dinv(2) freemask + u p q f
 constexpr int kMiddleVectors = 8;   // x b res d t dinv(2) freemask
 constexpr int kCoarsestVectors = 3; // x b freemask
-
-// Reads MemAvailable from /proc/meminfo [bytes]; 0 if unknown.
-std::size_t available_memory_bytes() {
-  std::ifstream in("/proc/meminfo");
-  std::string key;
-  std::size_t kb = 0;
-  std::string unit;
-  while (in >> key >> kb >> unit)
-    if (key == "MemAvailable:") return kb * 1024;
-  return 0;
-}
-
-// Deterministic pseudo-random value in [-1, 1] for the Lanczos start vector (SplitMix64).
-double hash_uniform(std::uint64_t i) {
-  std::uint64_t z = i + 0x9E3779B97F4A7C15ull;
-  z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ull;
-  z = (z ^ (z >> 27)) * 0x94D049BB133111EBull;
-  z ^= z >> 31;
-  return double(z >> 11) * (2.0 / 9007199254740992.0) - 1.0;
-}
-
-// Largest eigenvalue of the symmetric tridiagonal (a diagonal, b off-diagonal) by Sturm bisection.
-double tridiagonal_max_eigenvalue(const double* a, const double* b, int m) {
-  double hi = 0, lo = 0;
-  for (int i = 0; i < m; ++i) {
-    const double r = (i > 0 ? std::abs(b[i - 1]) : 0.0) + (i + 1 < m ? std::abs(b[i]) : 0.0);
-    hi = std::max(hi, a[i] + r);
-    lo = std::min(lo, a[i] - r);
-  }
-  // count(x) = number of eigenvalues < x.
-  auto count = [&](double x) {
-    int c = 0;
-    double d = 1;
-    for (int i = 0; i < m; ++i) {
-      d = a[i] - x - (i > 0 ? b[i - 1] * b[i - 1] / d : 0.0);
-      if (d == 0) d = -1e-300;
-      if (d < 0) ++c;
-    }
-    return c;
-  };
-  for (int it = 0; it < 200 && hi - lo > 1e-12 * std::max(1.0, std::abs(hi)); ++it) {
-    const double mid = 0.5 * (lo + hi);
-    if (count(mid) >= m) hi = mid; else lo = mid;
-  }
-  return hi;
-}
 
 // Inverts the nodal 3x3 block (6 entries 00 11 22 01 12 02 at B[t*N + n]) in place, on the free
 // components only (mask m); fixed components get zero rows and columns. With scalar = true
@@ -415,40 +353,10 @@ MgcgHex8Solver::Impl::Impl(int nx, int ny, int nz, const Eigen::Matrix<double, 2
   if (o.threads == 0 && Index(nx) * ny * nz < kSerialElements) threads = 1;
 
   // Element stiffness in internal order; it must be symmetric and finite.
-  for (int r = 0; r < 24; ++r)
-    for (int c = 0; c < 24; ++c) {
-      const double v = KE_unitE(r, c);
-      require(std::isfinite(v), "mgcg KE_unitE entry", v, "N/m", "must be finite");
-      require(std::abs(v - KE_unitE(c, r)) <= 1e-12 * std::abs(KE_unitE(r, r)) + 1e-300,
-              "mgcg KE_unitE asymmetry", v - KE_unitE(c, r), "N/m", "KE must be symmetric");
-    }
-  for (int qa = 0; qa < 8; ++qa)
-    for (int a = 0; a < 3; ++a)
-      for (int qb = 0; qb < 8; ++qb)
-        for (int b = 0; b < 3; ++b)
-          KE[(3 * qa + a) * 24 + 3 * qb + b] =
-              0.5 * (KE_unitE(3 * kTop3dOfInternal[qa] + a, 3 * kTop3dOfInternal[qb] + b) +
-                     KE_unitE(3 * kTop3dOfInternal[qb] + b, 3 * kTop3dOfInternal[qa] + a));
-  for (int r = 0; r < 24; ++r)
-    require(KE[r * 24 + r] > 0, "mgcg KE_unitE diagonal", KE[r * 24 + r], "N/m", "must be > 0");
+  fine_lambda_bound = mg::prepare_element_stiffness(KE_unitE.data(), 8, 3, kTop3dOfInternal, o.block_jacobi, KE.data());
   for (int qn = 0; qn < 8; ++qn) {
     const int ra[6] = {0, 1, 2, 0, 1, 0}, rb[6] = {0, 1, 2, 1, 2, 2};
     for (int t = 0; t < 6; ++t) KEblock[6 * qn + t] = KE[(3 * qn + ra[t]) * 24 + 3 * qn + rb[t]];
-  }
-
-  // Element bound on lambda_max(D^-1 A) of the fine level (see estimate_eigenvalues).
-  {
-    Eigen::Matrix<double, 24, 24> K, D = Eigen::Matrix<double, 24, 24>::Zero();
-    for (int r = 0; r < 24; ++r)
-      for (int c = 0; c < 24; ++c) K(r, c) = KE[r * 24 + c];
-    for (int qn = 0; qn < 8; ++qn)
-      for (int a = 0; a < 3; ++a)
-        for (int b = 0; b < 3; ++b)
-          if (o.block_jacobi || a == b) D(3 * qn + a, 3 * qn + b) = K(3 * qn + a, 3 * qn + b);
-    Eigen::GeneralizedSelfAdjointEigenSolver<Eigen::Matrix<double, 24, 24>> es(K, D, Eigen::EigenvaluesOnly);
-    require(es.info() == Eigen::Success, "mgcg KE_unitE", K(0, 0), "N/m",
-            "must be symmetric positive semi-definite with positive diagonal blocks");
-    fine_lambda_bound = 1.001 * es.eigenvalues().maxCoeff();
   }
 
   // Levels.
@@ -492,40 +400,14 @@ MgcgHex8Solver::Impl::Impl(int nx, int ny, int nz, const Eigen::Matrix<double, 2
           F.child[c] = {cj, ci, ck};
           const int cc[3] = {cj, ci, ck};
           for (int qf = 0; qf < 8; ++qf)
-            for (int qc = 0; qc < 8; ++qc) {
-              double w = 1;
-              for (int a = 0; a < 3; ++a) {
-                const int pos = cc[a] + ((qf >> a) & 1);  // fine position in the coarse element
-                const int bc = (qc >> a) & 1;
-                if (F.fac[a] == 2) w *= bc ? pos / 2.0 : 1.0 - pos / 2.0;
-                else w *= (pos == bc) ? 1.0 : 0.0;
-              }
-              F.W[c * 64 + qf * 8 + qc] = w;
-            }
+            for (int qc = 0; qc < 8; ++qc)
+              F.W[c * 64 + qf * 8 + qc] = mg::child_node_weight(3, F.fac.data(), cc, qf, qc);
         }
     for (int a = 0; a < 3; ++a) {
-      const int nf = F.g.nn[a], nc = C.g.nn[a];
-      F.pc0[a].resize(nf); F.pc1[a].resize(nf); F.pw0[a].resize(nf); F.pw1[a].resize(nf);
-      for (int fi = 0; fi < nf; ++fi) {
-        if (F.fac[a] == 1) {
-          F.pc0[a][fi] = F.pc1[a][fi] = fi; F.pw0[a][fi] = 1; F.pw1[a][fi] = 0;
-        } else if (fi % 2 == 0) {
-          F.pc0[a][fi] = F.pc1[a][fi] = fi / 2; F.pw0[a][fi] = 1; F.pw1[a][fi] = 0;
-        } else {
-          F.pc0[a][fi] = fi / 2; F.pc1[a][fi] = fi / 2 + 1; F.pw0[a][fi] = F.pw1[a][fi] = 0.5;
-        }
-      }
-      F.rf[a].assign(3 * nc, 0); F.rw[a].assign(3 * nc, 0.0); F.rcount[a].assign(nc, 0);
-      for (int fi = 0; fi < nf; ++fi) {
-        const int c0 = F.pc0[a][fi], c1 = F.pc1[a][fi];
-        auto add = [&](int c, double w) {
-          if (w == 0) return;
-          const int t = F.rcount[a][c]++;
-          F.rf[a][3 * c + t] = fi; F.rw[a][3 * c + t] = w;
-        };
-        add(c0, F.pw0[a][fi]);
-        if (c1 != c0) add(c1, F.pw1[a][fi]);
-      }
+      mg::AxisTransfer t = mg::make_axis_transfer(F.g.nn[a], C.g.nn[a], F.fac[a]);
+      F.pc0[a] = std::move(t.pc0); F.pc1[a] = std::move(t.pc1);
+      F.pw0[a] = std::move(t.pw0); F.pw1[a] = std::move(t.pw1);
+      F.rf[a] = std::move(t.rf); F.rw[a] = std::move(t.rw); F.rcount[a] = std::move(t.rcount);
     }
   }
 
@@ -781,39 +663,10 @@ void MgcgHex8Solver::Impl::apply_dinv(int l, const double* r, double* z, double 
 
 double MgcgHex8Solver::Impl::lanczos_lambda_max(int l) {
   Level& L = lev[l];
-  const Index n3 = 3 * L.g.N;
-  double *r = L.res.data(), *z = L.d.data(), *pp = L.t.data(), *qq = L.x.data();
-  const double* fm = L.freemask.data();
-  for_all(n3, [&](Index n) { r[n] = fm[n] * hash_uniform(std::uint64_t(n)); });
-  apply_dinv(l, r, z, 1.0);
-  for_all(n3, [&](Index n) { pp[n] = z[n]; });
-  double rz = dot(n3, r, z);
-  double alpha[kLanczosSteps], beta[kLanczosSteps];
-  int m = 0;
-  for (int it = 0; it < kLanczosSteps && rz > 0; ++it) {
-    apply(l, pp, qq);
-    const double pq = dot(n3, pp, qq);
-    if (!(pq > 0)) break;
-    const double al = rz / pq;
-    for_all(n3, [&](Index n) { r[n] -= al * qq[n]; });
-    apply_dinv(l, r, z, 1.0);
-    const double rzn = dot(n3, r, z);
-    const double be = rzn / rz;
-    for_all(n3, [&](Index n) { pp[n] = z[n] + be * pp[n]; });
-    alpha[m] = al;
-    beta[m] = be;
-    ++m;
-    rz = rzn;
-  }
-  std::fill(L.x.begin(), L.x.end(), 0.0);
-  if (m == 0) return 1.0;
-  // Lanczos tridiagonal from the CG coefficients (Saad, Iterative Methods, 2nd ed., eq. 6.103).
-  double a[kLanczosSteps], b[kLanczosSteps];
-  for (int i = 0; i < m; ++i) {
-    a[i] = 1.0 / alpha[i] + (i > 0 ? beta[i - 1] / alpha[i - 1] : 0.0);
-    b[i] = std::sqrt(std::max(0.0, beta[i])) / alpha[i];
-  }
-  return tridiagonal_max_eigenvalue(a, b, m);
+  return mg::lanczos_lambda_max(
+      3 * L.g.N, kLanczosSteps, L.res.data(), L.d.data(), L.t.data(), L.x.data(), L.freemask.data(), threads,
+      8 * kParallelMin, [&](const double* x, double* y) { apply(l, x, y); },
+      [&](const double* r, double* z) { apply_dinv(l, r, z, 1.0); });
 }
 
 void MgcgHex8Solver::Impl::estimate_eigenvalues() {
@@ -1044,15 +897,8 @@ MgcgHex8Solver::MgcgHex8Solver(int nelx, int nely, int nelz,
       << ndof;
     throw InputError(m.str());
   }
-  const std::size_t need = estimate_memory_bytes(nelx, nely, nelz, options);
-  const std::size_t avail = available_memory_bytes();
-  if (avail > 0 && need > avail) {
-    std::ostringstream m;
-    m << "mgcg grid " << nelx << "x" << nely << "x" << nelz << ": needs about "
-      << double(need) / (1 << 20) << " MiB, but only " << double(avail) / (1 << 20)
-      << " MiB are available: use a coarser grid";
-    throw InputError(m.str());
-  }
+  mg::check_memory(estimate_memory_bytes(nelx, nely, nelz, options),
+                   "mgcg grid " + std::to_string(nelx) + "x" + std::to_string(nely) + "x" + std::to_string(nelz));
   impl_ = std::make_unique<Impl>(nelx, nely, nelz, KE_unitE, fixed_dof, options);
 }
 
@@ -1107,36 +953,8 @@ MgcgStats MgcgHex8Solver::solve(const Eigen::VectorXd& E_element, const Eigen::V
   const auto t0 = Clock::now();
   const Index nel = Index(S.nelx) * S.nely * S.nelz;
   const Index ndof = 3 * Index(S.nelx + 1) * (S.nely + 1) * (S.nelz + 1);
-  if (E_element.size() != nel) {
-    std::ostringstream m;
-    m << "mgcg E_element: size " << E_element.size() << ", expected nelx*nely*nelz = " << nel;
-    throw InputError(m.str());
-  }
-  for (Index e = 0; e < nel; ++e)
-    if (!(std::isfinite(E_element[e]) && E_element[e] > 0)) {
-      std::ostringstream m;
-      m << "mgcg E_element[" << e << "] = " << E_element[e] << ": must be finite and > 0";
-      throw InputError(m.str());
-    }
-  if (fext.size() != ndof) {
-    std::ostringstream m;
-    m << "mgcg f: size " << fext.size() << ", expected 3*(nelx+1)*(nely+1)*(nelz+1) = " << ndof;
-    throw InputError(m.str());
-  }
-  for (Index n = 0; n < ndof; ++n)
-    if (!std::isfinite(fext[n])) require_finite(fext[n], "mgcg f[" + std::to_string(n) + "]", "N");
-  if (uext.size() != 0 && uext.size() != ndof) {
-    std::ostringstream m;
-    m << "mgcg u (warm start): size " << uext.size() << ", expected 0 or " << ndof;
-    throw InputError(m.str());
-  }
-  const bool warm = uext.size() == ndof;
-  if (warm)
-    for (Index n = 0; n < ndof; ++n)
-      if (!std::isfinite(uext[n])) {
-        std::fill(uext.data(), uext.data() + ndof, 0.0);  // a broken warm start: start from 0
-        break;
-      }
+  const bool warm =
+      mg::check_solve_inputs(E_element, nel, "nelx*nely*nelz", fext, ndof, "3*(nelx+1)*(nely+1)*(nelz+1)", uext);
 
   MgcgStats st;
   st.levels = S.nlev;
@@ -1179,55 +997,13 @@ MgcgStats MgcgHex8Solver::solve(const Eigen::VectorXd& E_element, const Eigen::V
     st.solve_seconds = std::chrono::duration<double>(Clock::now() - t0).count();
     return st;
   }
-  const double tol = S.opt.rtol * fnorm;
-
-  // r = f - A u (true residual).
-  auto true_residual = [&]() {
-    S.apply(0, u, q);
-    S.for_all(n3, [&](Index n) { r[n] = f[n] - q[n]; });
-    return std::sqrt(S.dot(n3, r, r));
-  };
-  double rnorm = true_residual();
-
-  // Preconditioned CG (Hestenes-Stiefel); on reaching tol by the recurrence, the true residual
-  // is checked and CG restarted from it if rounding made the two drift apart (at most 3 times).
-  int restarts = 0;
-  while (rnorm > tol && st.iterations < S.opt.max_iterations) {
-    S.vcycle(0);
-    double rz = S.dot(n3, r, z);
-    S.for_all(n3, [&](Index n) { p[n] = z[n]; });
-    bool breakdown = false;
-    while (st.iterations < S.opt.max_iterations) {
-      S.apply(0, p, q);
-      const double pq = S.dot(n3, p, q);
-      if (!(pq > 0) || !(rz > 0)) {
-        breakdown = true;
-        break;
-      }
-      const double alpha = rz / pq;
-      double rr = 0;
-#ifdef _OPENMP
-#pragma omp parallel for num_threads(S.threads) schedule(static) reduction(+ : rr) if (n3 > 8 * kParallelMin)
-#endif
-      for (Index n = 0; n < n3; ++n) {
-        u[n] += alpha * p[n];
-        r[n] -= alpha * q[n];
-        rr += r[n] * r[n];
-      }
-      ++st.iterations;
-      rnorm = std::sqrt(rr);
-      if (rnorm <= tol) break;
-      S.vcycle(0);
-      const double rz_new = S.dot(n3, r, z);
-      const double beta = rz_new / rz;
-      rz = rz_new;
-      S.for_all(n3, [&](Index n) { p[n] = z[n] + beta * p[n]; });
-    }
-    rnorm = true_residual();
-    if (breakdown || ++restarts > 3) break;
-  }
-  st.relative_residual = rnorm / fnorm;
-  st.converged = rnorm <= tol;
+  // Preconditioned CG (mg/common.hpp), r = lev[0].b, z = lev[0].x.
+  const mg::PcgResult cg = mg::pcg(
+      n3, u, f, r, z, p, q, S.opt.rtol * fnorm, S.opt.max_iterations, S.threads, 8 * kParallelMin,
+      [&](const double* x, double* y) { S.apply(0, x, y); }, [&]() { S.vcycle(0); });
+  st.iterations = cg.iterations;
+  st.relative_residual = cg.rnorm / fnorm;
+  st.converged = cg.rnorm <= S.opt.rtol * fnorm;
 
   // Write u back in top3d layout.
   uext.resize(ndof);

@@ -5,13 +5,16 @@
 //                           ~1M elements (mgcg, a few iterations)
 //   bench_topopt --quick    2D only, and 3D 60x20x4 with 20 iterations
 //   bench_topopt --2d | --3d  one part only
+//   bench_topopt --2d --grid 150x50 --solver mgcg   one 2D grid (any size) and/or one solver
 // Figures go to stdout as a table; the targets are printed beside them.
 #include <sys/resource.h>
 
+#include <array>
 #include <chrono>
 #include <cstdio>
 #include <cstring>
 #include <string>
+#include <vector>
 
 #include "topopt/fe/assembly.hpp"
 #include "topopt/problems/cantilever.hpp"
@@ -50,26 +53,37 @@ static double one_solve_seconds(const Problem& p, SolverKind kind, int repeats, 
   return best;
 }
 
+// --grid NXxNY and --solver direct|mgcg restrict the 2D table (for profiling one case).
+static int g_only_nx = 0, g_only_ny = 0;
+static const char* g_only_solver = nullptr;
+
 static void run_2d() {
-  std::printf("\n2D half MBB beam, volfrac 0.5, penal 3, rmin = nelx/60*1.5 ... (top88 scaling), OC, direct solver\n");
-  std::printf("%-9s %-11s %5s %12s %9s %10s %12s %10s %9s\n", "grid", "filter", "iter", "compliance", "total_s",
-              "s/iter", "factor+solve", "ratio", "peak_MiB");
-  const int sizes[3][2] = {{60, 20}, {150, 50}, {300, 100}};
+  std::printf("\n2D half MBB beam, volfrac 0.5, penal 3, rmin = nelx/60*1.5 ... (top88 scaling), OC;\n"
+              "direct (CHOLMOD) and mgcg (2D multigrid CG, rtol 1e-8, warm start). one_solve: at x = 0.5\n"
+              "from u = 0 (direct: factorization + solve); CG_its: mean per design iteration\n");
+  std::printf("%-9s %-11s %-7s %5s %12s %9s %10s %10s %7s %8s %9s\n", "grid", "filter", "solver", "iter",
+              "compliance", "total_s", "s/iter", "one_solve", "CG_its", "ratio", "peak_MiB");
+  std::vector<std::array<int, 2>> sizes = {{60, 20}, {150, 50}, {300, 100}};
+  if (g_only_nx > 0) sizes = {{g_only_nx, g_only_ny}};
   for (auto& s : sizes) {
     const Problem p = mbb_problem(s[0], s[1]);
-    const double fs = one_solve_seconds(p, SolverKind::direct, 5);
-    for (FilterKind f : {FilterKind::sensitivity, FilterKind::density}) {
-      SimpOptions o;
-      o.volfrac = 0.5;
-      o.penal = 3;
-      o.rmin = 1.5 * s[0] / 60.0;  // the same physical radius at every resolution
-      if (s[0] == 60) o.rmin = 1.5;
-      o.filter = f;
-      o.max_iterations = 2000;
-      const SimpResult r = run_simp(p, o);
-      std::printf("%3dx%-5d %-11s %5d %12.4f %9.3f %10.5f %12.5f %10.2f %9.1f\n", s[0], s[1], to_string(f),
-                  r.iterations, r.compliance, r.seconds, r.seconds_per_iteration, fs, r.seconds_per_iteration / fs,
-                  peak_rss_mib());
+    for (SolverKind kind : {SolverKind::direct, SolverKind::mgcg}) {
+      if (g_only_solver && std::strcmp(g_only_solver, to_string(kind)) != 0) continue;
+      const double fs = one_solve_seconds(p, kind, 5);
+      for (FilterKind f : {FilterKind::sensitivity, FilterKind::density}) {
+        SimpOptions o;
+        o.volfrac = 0.5;
+        o.penal = 3;
+        o.rmin = 1.5 * s[0] / 60.0;  // the same physical radius at every resolution
+        if (s[0] == 60) o.rmin = 1.5;
+        o.filter = f;
+        o.max_iterations = 2000;
+        o.solver.kind = kind;
+        const SimpResult r = run_simp(p, o);
+        std::printf("%3dx%-5d %-11s %-7s %5d %12.4f %9.3f %10.5f %10.5f %7.1f %8.2f %9.1f\n", s[0], s[1],
+                    to_string(f), r.solver.c_str(), r.iterations, r.compliance, r.seconds, r.seconds_per_iteration,
+                    fs, r.linear_iterations, r.seconds_per_iteration / fs, peak_rss_mib());
+      }
     }
   }
   std::printf("targets: 300x100 < 0.06 s/iter, 150x50 < 0.006 s/iter, s/iter <= 3 x (factor+solve)\n");
@@ -119,6 +133,8 @@ int main(int argc, char** argv) {
     if (!std::strcmp(argv[i], "--quick")) quick = true;
     else if (!std::strcmp(argv[i], "--2d")) do3 = false;
     else if (!std::strcmp(argv[i], "--3d")) do2 = false;
+    else if (!std::strcmp(argv[i], "--grid") && i + 1 < argc) std::sscanf(argv[++i], "%dx%d", &g_only_nx, &g_only_ny);
+    else if (!std::strcmp(argv[i], "--solver") && i + 1 < argc) g_only_solver = argv[++i];
   }
   try {
     if (do2) run_2d();

@@ -5,40 +5,15 @@
 // stays portable and needs no -march flag.
 #include "topopt/solver/mg/kernels.hpp"
 
-#include <cstring>
-
-#if defined(__GNUC__) && defined(__x86_64__) && !defined(__clang__) && defined(__linux__)
-#define BLUE_MG_CLONES __attribute__((target_clones("arch=x86-64-v4", "arch=x86-64-v3", "default")))
-#else
-#define BLUE_MG_CLONES
-#endif
+#include "topopt/solver/mg/common.hpp"
+#include "topopt/solver/mg/simd.hpp"
 
 namespace blue::topopt::mg {
 namespace {
 
-typedef double v8d __attribute__((vector_size(8 * sizeof(double))));
-typedef float v8f __attribute__((vector_size(8 * sizeof(float))));
+using simd::CoefLoad;
+using simd::v8d;
 static_assert(kBatch == 8, "kernels are written for 8-wide batches");
-
-// Loads and stores are macros, not functions: a function taking or returning a vector type
-// has a target-dependent ABI, and these are used inside the per-target clones.
-#define BLUE_LD(v, p) std::memcpy(&(v), (p), sizeof(v8d))
-#define BLUE_ST(p, v) std::memcpy((p), &(v), sizeof(v8d))
-
-template <typename Coef>
-struct CoefLoad;
-template <>
-struct CoefLoad<double> {
-  static void load(v8d& v, const double* p) { BLUE_LD(v, p); }
-};
-template <>
-struct CoefLoad<float> {
-  static void load(v8d& v, const float* p) {
-    v8f f;
-    std::memcpy(&f, p, sizeof(v8f));
-    v = __builtin_convertvector(f, v8d);
-  }
-};
 
 template <typename Coef>
 inline void stencil_column_impl(const Coef* __restrict A, const double* __restrict x,
@@ -155,41 +130,10 @@ void stencil_apply_column<float>(const float* A, const double* x, double* y, std
 BLUE_MG_CLONES
 void galerkin_accumulate(const double* __restrict Kc, const double* __restrict W,
                          double* __restrict Kout, double* __restrict T) {
-  // T = Kc (W (x) I3): T[r][3qc + d] = sum_qf Kc[r][3qf + d] W[qf][qc].
-  for (int r = 0; r < 24; ++r)
-    for (int qc = 0; qc < 8; ++qc)
-      for (int d = 0; d < 3; ++d) {
-        double s = 0;
-        for (int qf = 0; qf < 8; ++qf) s += Kc[r * 24 + 3 * qf + d] * W[qf * 8 + qc];
-        T[r * 24 + 3 * qc + d] = s;
-      }
-  // Kout += (W (x) I3)^T T: Kout[3qa + a][c] += sum_qf W[qf][qa] T[3qf + a][c].
-  for (int qf = 0; qf < 8; ++qf)
-    for (int qa = 0; qa < 8; ++qa) {
-      const double w = W[qf * 8 + qa];
-      if (w == 0.0) continue;
-      for (int a = 0; a < 3; ++a)
-        for (int c = 0; c < 24; ++c) Kout[(3 * qa + a) * 24 + c] += w * T[(3 * qf + a) * 24 + c];
-    }
+  simd::galerkin_accumulate_impl<8, 3>(Kc, W, Kout, T);
 }
 
-BLUE_MG_CLONES
-double dot(const double* __restrict a, const double* __restrict b, int n) {
-  v8d s0 = {0, 0, 0, 0, 0, 0, 0, 0}, s1 = s0;
-  int t = 0;
-  for (; t + 16 <= n; t += 16) {
-    v8d a0, a1, b0, b1;
-    BLUE_LD(a0, a + t); BLUE_LD(b0, b + t);
-    BLUE_LD(a1, a + t + 8); BLUE_LD(b1, b + t + 8);
-    s0 += a0 * b0;
-    s1 += a1 * b1;
-  }
-  s0 += s1;
-  double r = 0;
-  for (int l = 0; l < 8; ++l) r += s0[l];
-  for (; t < n; ++t) r += a[t] * b[t];
-  return r;
-}
+double dot(const double* a, const double* b, int n) { return dot_n(a, b, n); }
 
 BLUE_MG_CLONES
 void axpy576(double s, const double* __restrict M, double* __restrict Kout) {

@@ -1,0 +1,204 @@
+#pragma once
+/// Private: pieces shared by the geometric multigrid-CG solvers of topopt/solver/
+/// (mgcg_hex8.cpp in 3D, mgcg_quad4.cpp in 2D) that do not depend on the element: option
+/// checks, machine queries, the per-axis transfer tables of a grid coarsened by 1 or 2, the
+/// Lanczos estimate of lambda_max(D^-1 A) and the preconditioned CG loop.
+#include <algorithm>
+#include <cmath>
+#include <cstddef>
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "topopt/solver/mgcg_hex8.hpp"
+
+#ifdef _OPENMP
+#include <omp.h>
+#endif
+
+namespace blue::topopt::mg {
+
+using Index = std::ptrdiff_t;
+
+/// Processors OpenMP may use (1 without OpenMP).
+int hardware_threads();
+/// MemAvailable of /proc/meminfo [bytes]; 0 if unknown.
+std::size_t available_memory_bytes();
+/// Throws InputError if `need` [bytes] exceeds available_memory_bytes() (when known); `what`
+/// names the grid in the message ("mgcg grid 60x20x4").
+void check_memory(std::size_t need, const std::string& what);
+/// Throws InputError naming the option for a value outside its documented range.
+void check_options(const MgcgOptions& o);
+/// Checks the arguments of a solver's solve(): E (nel entries, each finite and > 0), f (ndof
+/// finite entries), u (0 or ndof entries); nel_rule / ndof_rule name the expected sizes in the
+/// InputError messages ("nelx*nely"). Returns true when u is a usable warm start (ndof finite
+/// entries); a warm start with a non-finite entry is ignored (start from 0).
+bool check_solve_inputs(const Eigen::VectorXd& E, Index nel, const char* nel_rule, const Eigen::VectorXd& f,
+                        Index ndof, const char* ndof_rule, const Eigen::VectorXd& u);
+/// Element stiffness for the fine level: checks KE (n x n, n = nodes*dofs, column-major as Eigen
+/// stores it) is finite and symmetric (InputError otherwise), writes it row-major into `out` in
+/// the internal local order (internal node q is external node perm[q]; symmetrised), checks the
+/// diagonal is > 0, and returns 1.001 x lambda_max(D_e^-1 KE), D_e = the nodal dofs x dofs
+/// diagonal blocks (block) or the diagonal of KE: the bound on lambda_max(D^-1 A) of any
+/// assembly sum_e E_e KE (the fine level's Chebyshev upper bound).
+double prepare_element_stiffness(const double* KE, int nodes, int dofs, const int* perm, bool block, double* out);
+/// Deterministic pseudo-random value in [-1, 1] for the Lanczos start vector (SplitMix64).
+double hash_uniform(std::uint64_t i);
+/// Largest eigenvalue of the symmetric tridiagonal (a diagonal, b off-diagonal, m x m) by
+/// Sturm bisection.
+double tridiagonal_max_eigenvalue(const double* a, const double* b, int m);
+/// Largest Ritz value of the Lanczos tridiagonal built from m CG coefficients alpha, beta
+/// (Saad, Iterative Methods for Sparse Linear Systems, 2nd ed., eq. 6.103); 1 if m = 0.
+double lanczos_max_from_cg(const double* alpha, const double* beta, int m);
+
+/// Interpolation along one axis from a coarse grid of nc nodes to a fine one of nf nodes,
+/// coarsening factor 1 (identity) or 2 (even fine node 2c = coarse c; odd = mean of two).
+struct AxisTransfer {
+  std::vector<int> pc0, pc1;       ///< per fine node: its coarse parents
+  std::vector<double> pw0, pw1;    ///< and their weights (pw1 = 0 for a single parent)
+  std::vector<int> rf, rcount;     ///< per coarse node c: rcount[c] <= 3 fine children rf[3c + t]
+  std::vector<double> rw;          ///< and their weights rw[3c + t]
+};
+AxisTransfer make_axis_transfer(int nf, int nc, int fac);
+
+/// Weight of coarse local node qc at fine local node qf of child `child` (per-axis offsets in
+/// the coarse element) for `dims` axes with coarsening factors fac (1 or 2); local node bits:
+/// bit a of q = offset along axis a.
+double child_node_weight(int dims, const int* fac, const int* child, int qf, int qc);
+
+/// SIMD vector kernels (per-CPU clones, simd.hpp) on n entries: dot product (8 partial sums),
+/// r = f - q, p = z + beta p, and the CG update u += alpha p, r -= alpha q returning sum r^2.
+double dot_n(const double* a, const double* b, Index n);
+void sub_n(double* r, const double* f, const double* q, Index n);
+void xpby_n(double* p, const double* z, double beta, Index n);
+double cg_update_n(double* u, double* r, const double* p, const double* q, double alpha, Index n);
+
+/// f(b, e) on [0, n) split into one 8-aligned chunk per thread (one thread when n <= min);
+/// returns the sum of f's results.
+template <typename F>
+double parallel_chunks(Index n, int threads, Index min, F&& f) {
+  if (threads <= 1 || n <= min) return f(Index(0), n);
+  double s = 0;
+#ifdef _OPENMP
+#pragma omp parallel num_threads(threads) reduction(+ : s)
+  {
+    const Index nt = omp_get_num_threads(), t = omp_get_thread_num();
+    const Index chunk = (n + nt - 1) / nt / 8 * 8 + 8;
+    const Index b = std::min(n, t * chunk), e = std::min(n, b + chunk);
+    if (e > b) s += f(b, e);
+  }
+#else
+  s = f(Index(0), n);
+#endif
+  return s;
+}
+
+/// OpenMP helpers: f(i) for i in [0, n), and sum a[i] b[i], on `threads` threads when n > min.
+template <typename F>
+void parallel_for(Index n, int threads, Index min, F&& f) {
+#ifdef _OPENMP
+#pragma omp parallel for num_threads(threads) schedule(static) if (n > min)
+#endif
+  for (Index i = 0; i < n; ++i) f(i);
+  (void)threads;
+  (void)min;
+}
+
+inline double parallel_dot(Index n, const double* a, const double* b, int threads, Index min) {
+  return parallel_chunks(n, threads, min, [&](Index i0, Index i1) { return dot_n(a + i0, b + i0, i1 - i0); });
+}
+
+/// Largest eigenvalue estimate of D^-1 A by `steps` CG steps (Lanczos) from a pseudo-random
+/// start on the free dofs. r, z, p, q: work vectors of n entries (q is left 0); mask: free dofs;
+/// apply(x, y): y = A x; dinv(r, z): z = D^-1 r.
+template <typename Apply, typename Dinv>
+double lanczos_lambda_max(Index n, int steps, double* r, double* z, double* p, double* q,
+                          const double* mask, int threads, Index min, Apply&& apply, Dinv&& dinv) {
+  parallel_for(n, threads, min, [&](Index i) { r[i] = mask[i] * hash_uniform(std::uint64_t(i)); });
+  dinv(r, z);
+  parallel_for(n, threads, min, [&](Index i) { p[i] = z[i]; });
+  double rz = parallel_dot(n, r, z, threads, min);
+  std::vector<double> alpha(steps), beta(steps);
+  int m = 0;
+  for (int it = 0; it < steps && rz > 0; ++it) {
+    apply(p, q);
+    const double pq = parallel_dot(n, p, q, threads, min);
+    if (!(pq > 0)) break;
+    const double al = rz / pq;
+    parallel_for(n, threads, min, [&](Index i) { r[i] -= al * q[i]; });
+    dinv(r, z);
+    const double rzn = parallel_dot(n, r, z, threads, min);
+    const double be = rzn / rz;
+    parallel_for(n, threads, min, [&](Index i) { p[i] = z[i] + be * p[i]; });
+    alpha[m] = al;
+    beta[m] = be;
+    ++m;
+    rz = rzn;
+  }
+  parallel_for(n, threads, min, [&](Index i) { q[i] = 0.0; });
+  return lanczos_max_from_cg(alpha.data(), beta.data(), m);
+}
+
+/// Outcome of pcg().
+struct PcgResult {
+  int iterations = 0;
+  double rnorm = 0;  ///< true residual norm ||f - A u|| at return
+};
+
+/// Preconditioned CG (Hestenes-Stiefel) for A u = f on n entries, from the warm start in u, until
+/// ||r|| <= tol or max_iterations. precond() computes z from r (both fixed arrays). On reaching
+/// tol by the recurrence the true residual is checked and CG restarted from it if rounding made
+/// the two drift apart (at most 3 times). r, z, p, q: work vectors.
+template <typename Apply, typename Precond>
+PcgResult pcg(Index n, double* u, const double* f, double* r, double* z, double* p, double* q,
+              double tol, int max_iterations, int threads, Index min, Apply&& apply,
+              Precond&& precond) {
+  PcgResult res;
+  auto true_residual = [&]() {
+    apply(u, q);
+    parallel_chunks(n, threads, min, [&](Index i0, Index i1) {
+      sub_n(r + i0, f + i0, q + i0, i1 - i0);
+      return 0.0;
+    });
+    return std::sqrt(parallel_dot(n, r, r, threads, min));
+  };
+  double rnorm = true_residual();
+  int restarts = 0;
+  while (rnorm > tol && res.iterations < max_iterations) {
+    precond();
+    double rz = parallel_dot(n, r, z, threads, min);
+    parallel_for(n, threads, min, [&](Index i) { p[i] = z[i]; });
+    bool breakdown = false;
+    while (res.iterations < max_iterations) {
+      apply(p, q);
+      const double pq = parallel_dot(n, p, q, threads, min);
+      if (!(pq > 0) || !(rz > 0)) {
+        breakdown = true;
+        break;
+      }
+      const double alpha = rz / pq;
+      const double rr = parallel_chunks(n, threads, min, [&](Index i0, Index i1) {
+        return cg_update_n(u + i0, r + i0, p + i0, q + i0, alpha, i1 - i0);
+      });
+      ++res.iterations;
+      rnorm = std::sqrt(rr);
+      if (rnorm <= tol) break;
+      precond();
+      const double rz_new = parallel_dot(n, r, z, threads, min);
+      const double beta = rz_new / rz;
+      rz = rz_new;
+      parallel_chunks(n, threads, min, [&](Index i0, Index i1) {
+        xpby_n(p + i0, z + i0, beta, i1 - i0);
+        return 0.0;
+      });
+    }
+    rnorm = true_residual();
+    if (breakdown || ++restarts > 3) break;
+  }
+  res.rnorm = rnorm;
+  return res;
+}
+
+}  // namespace blue::topopt::mg
