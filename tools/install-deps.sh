@@ -2,12 +2,14 @@
 # Installs the Debian packages blue needs, only those missing (idempotent). Needs root or sudo.
 #   tools/install-deps.sh            build and test dependencies
 #   BLUE_WITH_BROWSER=1 tools/...    also Chromium, for the report's browser test
+#   BLUE_WITH_FUZZ=1 tools/...       also clang and its sanitizer/libFuzzer runtimes (tools/fuzz)
 set -euo pipefail
 packages=(build-essential cmake ninja-build pkg-config
           libeigen3-dev libcgal-dev libnlopt-dev libnlopt-cxx-dev libassimp-dev catch2
           libyaml-cpp-dev libcli11-dev nlohmann-json3-dev libfmt-dev libboost-dev libgmp-dev libmpfr-dev
           libsuitesparse-dev libopenblas-dev libminizip-dev zlib1g-dev libpng-dev)
 if [ "${BLUE_WITH_BROWSER:-0}" = 1 ]; then packages+=(chromium fonts-dejavu-core); fi
+if [ "${BLUE_WITH_FUZZ:-0}" = 1 ]; then packages+=(clang libclang-rt-14-dev); fi
 missing=()
 for p in "${packages[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
