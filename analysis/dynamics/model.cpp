@@ -105,7 +105,9 @@ Data::Data(const Model& model) : n(model.nq()) {
   bias = Eigen::VectorXd::Constant(n, nan);
   qdd = Eigen::VectorXd::Constant(n, nan);
   rhs = Eigen::VectorXd::Constant(n, nan);
-  llt = Eigen::LLT<Eigen::MatrixXd>(n);
+  // Sized by a factorization, not by LLT(n): Eigen 3.4's LLT(Index) and LLT() leave m_info
+  // uninitialised, and assigning such an object reads it (UBSan: invalid ComputationInfo).
+  llt.compute(Eigen::MatrixXd::Identity(n, n));
   R_prev.assign(n + 1, Eigen::Matrix3d::Identity());
   p_prev.assign(n + 1, Eigen::Vector3d::Zero());
   w.assign(n + 1, Eigen::Vector3d::Zero());

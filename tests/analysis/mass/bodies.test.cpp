@@ -48,7 +48,8 @@ TEST_CASE("bodies: a rotated purchased cylinder's inertia is expressed in the li
       "bodies:\n  links:\n    - name: B\n      frame: 2\n      parts:\n"
       "        - {name: shaft, purchased: {mass: 0.1 kg, shape: cylinder, diameter: 20 mm, length: 100 mm}, "
       "pose: {xyz: [40 mm, 0 mm, 0 mm], rpy: [90 deg, 0 deg, 0 deg]}}\n");
-  const BodyResult& b = compute_body_mass_properties(d).bodies.at(0);
+  const MassResult r = compute_body_mass_properties(d);  // keep the result alive: b refers into it
+  const BodyResult& b = r.bodies.at(0);
   CHECK_THAT(b.mp.inertia_com(1, 1), WithinRel(0.1 * 0.01 * 0.01 / 2, 1e-12));
   CHECK_THAT(b.mp.inertia_com(0, 0), WithinRel(0.1 * (3 * 1e-4 + 0.01) / 12, 1e-12));
   CHECK_THAT(b.mp.com.x(), WithinRel(0.04, 1e-14));
