@@ -25,6 +25,18 @@ Verdict worst(Verdict a, Verdict b);
 /// True for fail and invalid: the verdicts that make a program exit 1.
 bool is_failing(Verdict v);
 
+/// Where one input or limit of a check comes from (reports/input_sources.hpp traces it).
+struct SourceRef {
+  /// "paper", "datasheet", "standard", "assumed", "noted", "not stated" (a design value, by its
+  /// comment), "set" (a `--set` override), "library" (a built-in material or motor entry),
+  /// "computed" (no stated value equals it: a result of this card's equation or an earlier stage).
+  std::string kind;
+  std::string path;     ///< design path ("transmission.internal_shaft.endurance_limit"), library key, or ""
+  int line = 0;         ///< 1-based line in the design file (0: not a design line)
+  std::string comment;  ///< the comment it was classified from (or the library entry's source)
+  int others = 0;       ///< other stated values equal to it and matching the check as well (ambiguity)
+};
+
 /// One named number as substituted into an equation, in a display unit.
 struct Quantity {
   std::string name;   ///< symbol or name as the report prints it: "Se", "d2"
@@ -69,6 +81,10 @@ struct Check {
   std::string cause_id;
   std::string cause;   ///< one line: "r_knee: peak demand above the actuator's torque limit"
   std::string action;  ///< one line, what to change; empty: the report words one from the sense
+  /// Where each input and the limit come from, set by reports::trace_sources after the run:
+  /// input_sources[i] is inputs[i]'s (empty until traced).
+  std::vector<SourceRef> input_sources;
+  std::optional<SourceRef> limit_source;
 
   /// True when paper_value is set and differs from value by more than paper_tolerance.
   bool disagrees_with_paper() const;

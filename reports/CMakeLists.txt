@@ -9,7 +9,8 @@ add_library(blue_reports
   bench_tests.cpp
   assumptions.cpp
   review.cpp
-  diff.cpp)
+  diff.cpp
+  input_sources.cpp)
 add_library(blue::reports ALIAS blue_reports)
 target_include_directories(blue_reports PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(blue_reports PUBLIC blue::analysis blue::topopt blue::meshes nlohmann_json::nlohmann_json fmt::fmt)

@@ -8,6 +8,7 @@
 
 #include "analysis/atomic_file.hpp"
 #include "analysis/input_error.hpp"
+#include "reports/input_sources.hpp"
 #include "reports/review.hpp"
 #include "reports/svg_plot.hpp"
 
@@ -282,6 +283,7 @@ table.failures { width: 100%; } table.failures td:first-child code { word-break:
 .defn { color: var(--mute); font-size: 13px; max-width: 900px; }
 .badge.big { font-size: 16px; padding: 3px 14px; border-radius: 14px; vertical-align: middle; }
 .flag { color: var(--fail); font-weight: 700; }
+td.src { font-size: 0.85em; } td.src .where { color: var(--mute); } td.src-assumed .kind { color: var(--warn, #a60); font-weight: 600; } td.src-computed .kind { color: var(--mute); }
 .check { border: 1px solid var(--line); border-radius: 6px; padding: 4px 14px 8px; margin: 12px 0; break-inside: avoid; }
 .check h3 { margin-top: 10px; }
 .eq { background: #f6f8fa; padding: 6px 10px; border-left: 3px solid #8c959f; font-family: ui-monospace, "DejaVu Sans Mono", monospace; font-size: 13px; white-space: pre-wrap; }
@@ -326,6 +328,9 @@ a { color: #0969da; text-decoration: none; }
   table.inputs tbody, table.inputs tr { display: inline; }
   table.inputs td { display: inline; border: none; padding: 0 0 0 2.5pt; } table.inputs td:first-child { padding: 0; }
   table.inputs tr:not(:last-child)::after { content: " \00B7  "; color: var(--mute); }
+  table.inputs td.src { font-size: 7pt; color: var(--mute); } table.inputs td.src .where { display: none; }
+  table.inputs td.src::before { content: "["; } table.inputs td.src::after { content: "]"; }
+  .limit-src { font-size: 7.5pt; }
 }
 )CSS";
 
@@ -347,6 +352,24 @@ std::string print_header_css(const Results& r) {
     }
   }
   return "@page { @top-left { content: \"" + css + "\"; font: 8pt system-ui, sans-serif; color: #57606a; } }\n";
+}
+
+// A card input's source cell: the kind (coloured for assumed and computed values) and where it
+// is stated; the design comment as the hover text. Print shows only "[kind]".
+std::string source_cell(const SourceRef* s) {
+  if (!s) return "<td class=\"src\">-</td>";
+  std::string where;
+  if (!s->path.empty()) {
+    where = s->path;
+    if (s->line > 0) where += " (line " + std::to_string(s->line) + ")";
+    if (s->others > 0) where += " or " + std::to_string(s->others) + " other equal value" + (s->others > 1 ? "s" : "");
+  }
+  std::string kind = s->kind;
+  for (char& ch : kind)
+    if (ch == ' ') ch = '-';
+  return "<td class=\"src src-" + kind + "\"" + (s->comment.empty() ? "" : " title=\"" + escape_html(s->comment) + "\"") +
+         "><span class=\"kind\">" + escape_html(s->kind) + "</span>" +
+         (where.empty() ? "" : "<span class=\"where\">, " + escape_html(where) + "</span>") + "</td>";
 }
 
 std::string badge(Verdict v, bool big = false) {
@@ -371,18 +394,22 @@ void html_card(std::ostringstream& o, const Check& c, const AssumptionRegister* 
   if (!c.basis.empty()) o << "<p><b>Basis:</b> " << escape_html(c.basis) << "</p>\n";
   if (!c.equation.empty()) o << "<div class=\"eq\">" << escape_html(c.equation) << "</div>\n";
   if (!c.inputs.empty()) {
-    o << "<table class=\"inputs\"><thead><tr><th>Input</th><th>Value</th><th>Unit</th></tr></thead>\n";
-    for (const Quantity& q : c.inputs)
+    o << "<table class=\"inputs\"><thead><tr><th>Input</th><th>Value</th><th>Unit</th><th>Source</th></tr></thead>\n";
+    for (std::size_t i = 0; i < c.inputs.size(); ++i) {
+      const Quantity& q = c.inputs[i];
       o << "<tr><td>" << escape_html(q.name) << "</td><td class=\"num\">" << escape_html(format_number(q.value, 5))
-        << "</td><td>" << escape_html(q.unit) << "</td></tr>\n";
+        << "</td><td>" << escape_html(q.unit) << "</td>"
+        << source_cell(i < c.input_sources.size() ? &c.input_sources[i] : nullptr) << "</tr>\n";
+    }
     o << "</table>\n";
   }
   if (reg && !reg->assumptions.empty()) {
     const std::string d = depends_text(*reg, c.id);
     o << "<p><b>Depends on (assumed):</b> " << (d.empty() ? "no assumed value moves it" : escape_html(d)) << "</p>\n";
   }
-  o << "<p><b>Result:</b> " << escape_html(value_text(c)) << " against the limit " << escape_html(limit_text(c))
-    << "; utilisation " << util_html(c) << " (margin " << escape_html(display_margin(c)) << ").</p>\n";
+  o << "<p><b>Result:</b> " << escape_html(value_text(c)) << " against the limit " << escape_html(limit_text(c));
+  if (c.limit_source) o << " <span class=\"limit-src\">(limit: " << escape_html(reports::source_text(*c.limit_source)) << ")</span>";
+  o << "; utilisation " << util_html(c) << " (margin " << escape_html(display_margin(c)) << ").</p>\n";
   if (c.paper_value) {
     o << "<p><b>Paper:</b> " << escape_html(paper_text(c)) << "; computed minus paper " << escape_html(paper_diff_text(c));
     if (c.disagrees_with_paper())
@@ -612,7 +639,8 @@ std::string html_report(const Results& r, const std::vector<Figure>& figs, const
   }
 
   // Every check, by subsystem: a matrix for entity x criterion checks, a card for the others.
-  o << "<section id=\"checks\">\n<h2>Checks by subsystem</h2>\n";
+  o << "<section id=\"checks\">\n<h2>Checks by subsystem</h2>\n<p class=\"defn\">" << escape_html(kSourceDefinition)
+    << "</p>\n";
   for (const SubsystemChecks& g : checks_by_subsystem(r)) {
     o << "<h3 class=\"subsystem\" id=\"sub-" << escape_html(g.subsystem) << "\">" << escape_html(g.subsystem)
       << " <span class=\"sub\">(" << escape_html(subsystem_counts(g)) << ")</span></h3>\n";
@@ -728,12 +756,16 @@ void md_card(std::ostringstream& o, const Check& c) {
   if (!c.basis.empty()) o << "Basis: " << md(c.basis) << "\n\n";
   if (!c.equation.empty()) o << "```\n" << c.equation << "\n```\n\n";
   if (!c.inputs.empty()) {
-    o << "| Input | Value | Unit |\n|---|--:|---|\n";
-    for (const Quantity& q : c.inputs)
-      o << "| " << md(q.name) << " | " << format_number(q.value, 5) << " | " << md(q.unit) << " |\n";
+    o << "| Input | Value | Unit | Source |\n|---|--:|---|---|\n";
+    for (std::size_t i = 0; i < c.inputs.size(); ++i) {
+      const Quantity& q = c.inputs[i];
+      o << "| " << md(q.name) << " | " << format_number(q.value, 5) << " | " << md(q.unit) << " | "
+        << md(i < c.input_sources.size() ? reports::source_text(c.input_sources[i]) : std::string("-")) << " |\n";
+    }
     o << "\n";
   }
-  o << "Result: " << md(value_text(c)) << " against the limit " << md(limit_text(c)) << "; utilisation "
+  o << "Result: " << md(value_text(c)) << " against the limit " << md(limit_text(c))
+    << (c.limit_source ? " (limit: " + md(reports::source_text(*c.limit_source)) + ")" : std::string()) << "; utilisation "
     << md(format_utilisation(c)) << " (margin " << md(display_margin(c)) << ").\n\n";
   if (c.paper_value)
     o << "Paper: " << md(paper_text(c)) << "; computed minus paper " << md(paper_diff_text(c))
@@ -879,7 +911,7 @@ std::string markdown_report(const Results& r, const std::vector<Figure>& figs, c
   }
   }
 
-  o << "## Checks by subsystem\n\n";
+  o << "## Checks by subsystem\n\n" << md(kSourceDefinition) << "\n\n";
   for (const SubsystemChecks& g : checks_by_subsystem(r)) {
     o << "### " << md(g.subsystem) << " (" << md(subsystem_counts(g)) << ")\n\n";
     if (g.matrix) md_matrix(o, *g.matrix);

@@ -176,13 +176,24 @@ nlohmann::json to_json(const Check& c) {
   j["basis"] = c.basis;
   j["equation"] = c.equation;
   json inputs = json::array();
-  for (const Quantity& q : c.inputs)
-    inputs.push_back({{"name", q.name}, {"value", finite(q.value, c.id + ".inputs." + q.name)},
-                      {"unit", q.unit}});
+  auto source_json = [](const SourceRef& s) {
+    nlohmann::json o{{"kind", s.kind}};
+    if (!s.path.empty()) o["path"] = s.path;
+    if (s.line > 0) o["line"] = s.line;
+    if (s.others > 0) o["others"] = s.others;
+    return o;
+  };
+  for (std::size_t i = 0; i < c.inputs.size(); ++i) {
+    const Quantity& q = c.inputs[i];
+    json in{{"name", q.name}, {"value", finite(q.value, c.id + ".inputs." + q.name)}, {"unit", q.unit}};
+    if (i < c.input_sources.size()) in["source"] = source_json(c.input_sources[i]);
+    inputs.push_back(std::move(in));
+  }
   j["inputs"] = inputs;
   j["value"] = finite(c.value, c.id + ".value");
   j["unit"] = c.unit;
   j["limit"] = finite(c.limit, c.id + ".limit");
+  if (c.limit_source) j["limit_source"] = source_json(*c.limit_source);
   j["sense"] = c.sense == Sense::at_most ? "at_most" : "at_least";
   // An infinite margin (a demand of zero) is "unloaded": JSON has no infinity.
   if (std::isinf(c.margin) && c.margin > 0) {

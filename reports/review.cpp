@@ -16,6 +16,13 @@ const char* const kUtilisationDefinition =
     ">10x; 0 for an unloaded check. results.json keeps both `utilisation` and the older `margin` "
     "(= 1 / utilisation - 1).";
 
+const char* const kSourceDefinition =
+    "Source of each input and limit: the design line that states it, classified by its comment "
+    "(a publication, datasheet, standard, assumption, note, or not stated), a --set override, a built-in library entry "
+    "(material or catalogue motor), or computed (no stated value equals it: it comes from the card's "
+    "equation, an earlier stage, or a default of the method named in the card's basis). Traced by value and unit; when several stated values are equal, "
+    "the one whose path names the check is shown and the others are counted.";
+
 std::string subsystem(const std::string& id) {
   const auto dot = id.find('.');
   return dot == std::string::npos ? id : id.substr(0, dot);

@@ -36,6 +36,8 @@ std::string display_margin(const Check& check);
 
 /// The sentence that defines utilisation, printed once in every report.
 extern const char* const kUtilisationDefinition;
+/// What the Source column of a check card means (reports/input_sources.hpp).
+extern const char* const kSourceDefinition;
 
 /// Verdict severity for ordering: invalid 0, fail 1, warn 2, pass 3.
 int severity(Verdict v);

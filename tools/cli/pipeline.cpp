@@ -2,6 +2,8 @@
 // order; run_pipeline() times it, prints its progress line and records it in the Results.
 #include "tools/cli/pipeline.hpp"
 
+#include "reports/input_sources.hpp"
+
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -558,6 +560,7 @@ PipelineOutput run_pipeline(const design::Design& design, const PipelineOptions&
                                 seconds_text(rec.seconds));
     r.stages.push_back(std::move(rec));
   }
+  reports::trace_sources(r);  // every card's inputs and limit, traced to the design line that states it
   return out;
 }
 

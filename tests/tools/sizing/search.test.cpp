@@ -2,6 +2,7 @@
 // the sized design text and the --vary parser.
 #include <catch2/catch.hpp>
 
+#include <algorithm>
 #include <cmath>
 
 #include "analysis/design/design.hpp"
@@ -131,6 +132,28 @@ TEST_CASE("size: a space where no candidate passes names the unsatisfied check a
   CHECK(un[0]->best_choice == std::vector<std::size_t>{1, 0});  // the widest belt misses least
   CHECK_THAT(un[0]->best_margin, WithinRel(46.71 / 72.19 - 1, 2e-3));
   CHECK_THAT(sizing::summary_text(r, ""), Contains("checks no candidate satisfies") && Contains("belt.stage1.tension"));
+}
+
+TEST_CASE("size: a failing check no variable moves is named with the stated inputs it rests on",
+          "[tools][sizing][closed-form]") {
+  // 0.8 N*m x 20 rpm needs 1.676 W at the output; 1 W of input power cannot give it whatever the
+  // belt width, so requirement.power fails with the same margin in every candidate, and the
+  // 1 W it rests on is the design's transmission.input_power (line 7 of the text).
+  std::string t = kBeltOnly;
+  t.replace(t.find("input_power: 2 W"), 16, "input_power: 1 W");
+  const design::Design d = design::load_design_text(t, "belt_only.yaml");
+  const sizing::SearchResult r = search(d, {"transmission.stages.0.belt_width=6.35mm,7.9375mm,9.525mm"});
+  CHECK(r.passing == 0);
+  const auto un = sizing::unsatisfied_checks(r);
+  const auto it = std::find_if(un.begin(), un.end(), [](const sizing::CheckBest* b) { return b->id == "requirement.power"; });
+  REQUIRE(it != un.end());
+  CHECK_FALSE((*it)->moved());
+  CHECK((*it)->seen == 3);
+  CHECK_THAT((*it)->stated_inputs.at(2), Contains("P = 1 W") && Contains("transmission.input_power (line 7)"));
+  CHECK_THAT(sizing::summary_text(r, ""), Contains("no variable in this space moves it"));
+  // The belt tension does move with the width.
+  for (const sizing::CheckBest& b : r.checks)
+    if (b.id == "belt.stage1.tension") CHECK(b.moved());
 }
 
 TEST_CASE("size: a candidate that throws is recorded and skipped", "[tools][sizing][errors]") {

@@ -2,6 +2,8 @@
 // outside, closed-form transmission combinations inside), bounded bookkeeping, confirmation.
 #include "tools/cli/sizing/search.hpp"
 
+#include "reports/input_sources.hpp"
+
 #include <algorithm>
 #include <atomic>
 #include <chrono>
@@ -58,6 +60,22 @@ void keep_best(std::vector<Candidate>& list, const Candidate& c, std::size_t n, 
   if (list.size() > n) list.pop_back();
 }
 
+// The inputs and limit of `c` that the design (or a library entry) states, with their sources.
+std::vector<std::string> stated_inputs(const Check& c) {
+  std::vector<std::string> out;
+  for (std::size_t i = 0; i < c.inputs.size() && i < c.input_sources.size(); ++i) {
+    const SourceRef& s = c.input_sources[i];
+    if (s.kind == "computed") continue;
+    const Quantity& q = c.inputs[i];
+    out.push_back(q.name + " = " + reports::format_number(q.value, 4) + (q.unit.empty() ? "" : " " + q.unit) + " (" +
+                  reports::source_text(s) + ")");
+  }
+  if (c.limit_source && c.limit_source->kind != "computed")
+    out.push_back("limit " + reports::format_number(c.limit, 4) + (c.unit.empty() ? "" : " " + c.unit) + " (" +
+                  reports::source_text(*c.limit_source) + ")");
+  return out;
+}
+
 // The search's bounded bookkeeping (one per search, guarded by a mutex).
 struct Accumulator {
   const SearchOptions& options;
@@ -97,6 +115,9 @@ struct Accumulator {
         b.best_verdict = ch.verdict;
       }
       b.ever_passed = b.ever_passed || ok;
+      b.margin_min = std::min(b.margin_min, m);
+      b.margin_max = std::max(b.margin_max, m);
+      ++b.seen;
     }
     if (c.passes()) {
       ++result.passing;
@@ -277,6 +298,7 @@ SearchResult run_search(const design::Design& design, const Space& space, const 
     b.id = ch.id;
     b.title = ch.title;
     b.unit = ch.unit;
+    b.stated_inputs = stated_inputs(ch);
     r.checks.push_back(b);
   }
   std::mutex mu;
@@ -423,6 +445,13 @@ SearchResult run_search(const design::Design& design, const Space& space, const 
   r.confirm_seconds = since(t2);
   r.notes.insert(r.notes.end(), space.notes.begin(), space.notes.end());
   return r;
+}
+
+bool CheckBest::moved() const {
+  if (seen < 2) return false;
+  if (margin_min == margin_max) return false;
+  if (!std::isfinite(margin_min) || !std::isfinite(margin_max)) return true;
+  return margin_max - margin_min > 1e-9 * std::max({1.0, std::abs(margin_min), std::abs(margin_max)});
 }
 
 }  // namespace blue::sizing

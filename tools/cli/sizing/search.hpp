@@ -87,6 +87,16 @@ struct CheckBest {
   std::vector<std::size_t> best_choice;
   Verdict best_verdict = Verdict::fail;  ///< that candidate's verdict (invalid: outside the method's validity)
   std::string action;               ///< the check's own "what to change" at that candidate ("" when none)
+  /// Range of the margin over every screened candidate ([-]; -inf for a NaN margin): equal ends
+  /// mean no variable of the space moves the check.
+  double margin_min = INFINITY, margin_max = -INFINITY;
+  unsigned long long seen = 0;      ///< candidates that produced this check
+  /// The baseline check's inputs and limit that the design states (reports/input_sources.hpp),
+  /// as "P = 8 W (assumed, transmission.input_power (line 261))": what a check the space cannot
+  /// move rests on.
+  std::vector<std::string> stated_inputs;
+  /// True when some candidate's margin differs from another's (1e-9 relative).
+  bool moved() const;
 };
 
 /// A full check of one candidate.

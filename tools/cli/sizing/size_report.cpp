@@ -26,6 +26,15 @@ std::string short_by(double margin) {
   return ", short by a factor " + reports::format_number(1.0 / (1.0 + margin), 3);
 }
 
+// For a check no candidate moves: that the space cannot change it, and what it rests on.
+std::string unmoved_text(const CheckBest& b) {
+  std::string t = "no variable in this space moves it (the same margin in all " + std::to_string(b.seen) +
+                  " candidates): it changes only with ";
+  if (b.stated_inputs.empty()) return t + "a computed input outside the space (its card's equation and earlier stages)";
+  for (std::size_t i = 0; i < b.stated_inputs.size(); ++i) t += (i ? ", " : "") + b.stated_inputs[i];
+  return t + ", or a computed input outside the space";
+}
+
 std::string kg(double m) { return std::isfinite(m) ? reports::format_quantity(m, "kg", 4) : "n/a"; }
 
 nlohmann::json values_json(const SearchResult& r, const Candidate& c) {
@@ -119,7 +128,9 @@ nlohmann::json to_json(const SearchResult& r, const std::string& sized_path) {
                                 {"limit", num(b->limit)},
                                 {"unit", b->unit},
                                 {"best_candidate", c.choice.empty() ? nlohmann::json(nullptr) : values_json(r, c)},
-                                {"action", b->action}});
+                                {"action", b->action},
+                                {"moved_by_space", b->moved()},
+                                {"stated_inputs", b->stated_inputs}});
   }
   j["confirmations"] = nlohmann::json::array();
   for (const Confirmation& cf : r.confirmations) {
@@ -175,6 +186,7 @@ std::string summary_text(const SearchResult& r, const std::string& sized_path) {
           << " vs " << reports::format_number(b->limit, 4) << (b->unit.empty() ? "" : " " + b->unit) << ") at "
           << r.describe(c) << "\n";
         if (!b->action.empty()) o << "    what would make it possible: " << b->action << "\n";
+        if (!b->moved()) o << "    " << unmoved_text(*b) << "\n";
       }
     }
     if (std::any_of(un.begin(), un.end(), [](const CheckBest* b) { return b->id.rfind("motor.", 0) == 0; }) &&
@@ -276,7 +288,8 @@ std::string report_markdown(const SearchResult& r, const std::string& sized_path
           << (b->best_verdict == Verdict::invalid ? "invalid, " : "") << pct(b->best_margin) << " | "
           << reports::format_number(b->best_value, 4) << " " << escape_markdown(b->unit) << " | "
           << reports::format_number(b->limit, 4) << " " << escape_markdown(b->unit) << " | "
-          << escape_markdown(r.describe(c)) << " | " << escape_markdown(b->action) << " |\n";
+          << escape_markdown(r.describe(c)) << " | " << escape_markdown(b->action)
+          << (b->moved() ? "" : (b->action.empty() ? "" : "; ") + escape_markdown(unmoved_text(*b))) << " |\n";
       }
     }
     if (!r.misses.empty()) {
