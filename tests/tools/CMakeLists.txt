@@ -48,3 +48,4 @@ blue_add_test(NAME test_tools_assumptions
 blue_add_test(NAME test_tools_sizing
   SOURCES sizing/search.test.cpp
   LIBS blue_cli)
+target_compile_definitions(test_tools_sizing PRIVATE BLUE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

@@ -199,3 +199,26 @@ TEST_CASE("size: --vary forms and their errors", "[tools][sizing][errors]") {
   CHECK_THROWS_WITH(sizing::parse_vary("motor=pololu_37d_12v_99", d), Contains("unknown motor"));
   CHECK_THROWS_WITH(sizing::parse_objective("cost"), Contains("no prices"));
 }
+
+TEST_CASE("size: the mini-biped example fails as written and its sized design passes the full check",
+          "[tools][sizing][example]") {
+  // examples/mini-biped.yaml: the 50:1 motor fails the stance abduction hold (rms torque and
+  // static hold); over {50:1, 70:1} the search confirms the 70:1 in full and writes a design
+  // that the full pipeline passes (the same code as `blue check`).
+  const design::Design d = design::load_design_file(BLUE_SOURCE_DIR "/examples/mini-biped.yaml");
+  sizing::SearchOptions o;
+  o.confirm = 1;
+  const sizing::SearchResult r =
+      sizing::run_search(d, sizing::build_space(d, {"motor=pololu_37d_12v_50,pololu_37d_12v_70"}, false), o);
+  CHECK(is_failing(r.baseline.verdict()));
+  REQUIRE(r.best);
+  const sizing::Confirmation& best = r.confirmations[*r.best];
+  CHECK(best.full.passes());
+  CHECK(r.describe(best.full) == "motor=pololu_37d_12v_70");
+  const std::string text = sizing::sized_design_text(d, r, best.full);
+  CHECK_THAT(text, Contains("sized: model pololu_37d_12v_50 -> pololu_37d_12v_70"));
+  cli::PipelineOptions po;
+  po.quiet = true;
+  const reports::Results again = cli::run_pipeline(design::load_design_text(text, "sized.yaml"), po).results;
+  CHECK_FALSE(is_failing(again.verdict()));
+}

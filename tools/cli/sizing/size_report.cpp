@@ -189,6 +189,11 @@ std::string summary_text(const SearchResult& r, const std::string& sized_path) {
         if (!b->moved()) o << "    " << unmoved_text(*b) << "\n";
       }
     }
+    const auto unmoved = std::count_if(un.begin(), un.end(), [](const CheckBest* b) { return !b->moved(); });
+    if (unmoved > 0)
+      o << unmoved << " of these " << un.size()
+        << " checks do not move in this space: a wider --vary of the same variables cannot pass them; they need "
+           "a change to the stated inputs named above (or to what the dynamics demand)\n";
     if (std::any_of(un.begin(), un.end(), [](const CheckBest* b) { return b->id.rfind("motor.", 0) == 0; }) &&
         std::none_of(r.space.variables.begin(), r.space.variables.end(),
                      [](const Variable& v) { return v.paths.size() == 2 && v.paths[1] == "driver.supply_voltage"; }))
