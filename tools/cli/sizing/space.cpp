@@ -273,9 +273,28 @@ Space default_space(const design::Design& d) {
       w.reach = Reach::transmission;
       const std::string cur = scalar_at(root, w.paths[0]);
       if (!cur.empty()) w.values.push_back({cur});
-      if (st.pitch->name == "XL") {
-        w.why = "stock XL widths 025, 031, 037 (1/4, 5/16, 3/8 in; SDP/SI and Gates catalogues)";
-        for (const char* x : {"6.35 mm", "7.9375 mm", "9.525 mm"})
+      // Stock widths of each pitch (SDP/SI and Gates catalogues).
+      struct StockWidths {
+        const char* pitch;
+        const char* why;
+        std::vector<const char*> widths;
+      };
+      static const StockWidths kStock[] = {
+          {"XL", "stock XL widths 025, 031, 037 (1/4, 5/16, 3/8 in; SDP/SI and Gates catalogues)",
+           {"6.35 mm", "7.9375 mm", "9.525 mm"}},
+          {"MXL", "stock MXL widths 012, 019, 025 (1/8, 3/16, 1/4 in; SDP/SI and Gates catalogues)",
+           {"3.175 mm", "4.826 mm", "6.35 mm"}},
+          {"L", "stock L widths 050, 075, 100 (1/2, 3/4, 1 in; SDP/SI and Gates catalogues)",
+           {"12.7 mm", "19.05 mm", "25.4 mm"}},
+          {"HTD-3M", "stock HTD 3M widths 6, 9, 15 mm (Gates PowerGrip HTD catalogue)", {"6 mm", "9 mm", "15 mm"}},
+          {"HTD-5M", "stock HTD 5M widths 9, 15, 25 mm (Gates PowerGrip HTD catalogue)", {"9 mm", "15 mm", "25 mm"}},
+          {"GT2-2mm", "stock GT2 2 mm widths 3, 6, 9 mm (Gates PowerGrip GT2 catalogue)", {"3 mm", "6 mm", "9 mm"}},
+          {"T5", "stock T5 widths 10, 16, 25 mm (DIN 7721 belt catalogues)", {"10 mm", "16 mm", "25 mm"}},
+      };
+      for (const StockWidths& sw : kStock) {
+        if (st.pitch->name != sw.pitch) continue;
+        w.why = sw.why;
+        for (const char* x : sw.widths)
           if (std::abs(units::parse_as(x, units::dim::length) - st.belt_width) > 1e-7) add_unique(w.values, {x});
       }
       if (w.values.size() > 1) s.variables.push_back(w);

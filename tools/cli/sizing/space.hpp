@@ -20,7 +20,7 @@
 ///   <stage> teeth driver/driven tooth pairs from stock pulleys (belt_solve.hpp's stock list)
 ///                 that fit the stage's belt: the design's pair and the nearest ratios at least
 ///                 8 % below and above it
-///   <stage> width the pitch's stock widths (XL: 1/4, 5/16, 3/8 in; others: the design's width only)
+///   <stage> width the pitch's stock widths (XL 1/4, 5/16, 3/8 in; MXL, L, HTD 3M/5M, GT2, T5: three each)
 /// Left out of the default space, each for a reason the report states: infill (the printed parts'
 /// strengths are stated for the design's infill, so a lower infill would look free), printed-part
 /// thicknesses (the design states the stress checks' section properties apart from the parts'
