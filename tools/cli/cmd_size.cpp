@@ -28,6 +28,7 @@ struct SizeArgs {
   int top = 10;
   int confirm = 3;
   int threads = 0;
+  bool per_joint = false;
 };
 
 }  // namespace
@@ -45,6 +46,9 @@ void register_size(CLI::App& app, Cli& cli) {
                   "motor=rated (every catalogue motor at its rated voltage) | motor=M1,M2; a --vary on a default "
                   "variable's path replaces it");
   sub->add_flag("--only-vary", args->no_defaults, "Search only the --vary variables (no default space)");
+  sub->add_flag("--per-joint", args->per_joint,
+                "Then choose each joint's motor (a left/right pair together) by coordinate descent from the best "
+                "candidate over the motor variable's models (robot.joints.NAME.motor)");
   sub->add_option("--objective", args->objective, "mass (default: total robot mass) or margin (largest smallest margin)");
   sub->add_option("--out", args->out,
                   "Write sized.yaml (when a candidate passes), size.md, size.html, size.json and size_pareto.svg "
@@ -62,6 +66,7 @@ void register_size(CLI::App& app, Cli& cli) {
       "  blue size --vary motor=rated --out fixed/   # every catalogue motor at its rated voltage (12 V and 24 V)\n"
       "  blue size my-robot.yaml --vary transmission.stages.stage1.belt_width=6.35mm,9.525mm --json\n"
       "  blue size --vary 'driver.current_limit=1A:2.5A:0.5A' --objective margin\n"
+      "  blue size my-robot.yaml --per-joint --out fixed/  # then a motor per joint pair\n"
       "Exit codes: 0 a candidate passes every check in the full check, 1 none does (the unsatisfied checks and "
       "the best miss are named), 2 bad input or usage.");
   sub->callback([args, &cli]() {
@@ -71,6 +76,7 @@ void register_size(CLI::App& app, Cli& cli) {
     so.objective = sizing::parse_objective(args->objective);
     so.top_n = args->top;
     so.confirm = args->confirm;
+    so.per_joint = args->per_joint;
     so.threads = args->threads > 0 ? args->threads : std::max(1u, std::min(2u, std::thread::hardware_concurrency()));
     const bool quiet = args->quiet;
     so.progress = [quiet](const std::string& line) { progress(quiet, line); };

@@ -222,3 +222,48 @@ TEST_CASE("size: the mini-biped example fails as written and its sized design pa
   const reports::Results again = cli::run_pipeline(design::load_design_text(text, "sized.yaml"), po).results;
   CHECK_FALSE(is_failing(again.verdict()));
 }
+
+TEST_CASE("size --per-joint: each joint pair's motor by descent, written into the joint's flow map",
+          "[tools][sizing][example]") {
+  // examples/mini-biped.yaml over {50:1, 70:1}: the uniform 70:1 passes; the descent then tries
+  // the 50:1 on each of the three joint pairs (knee, hip_flexion, hip_abduction) with the others
+  // kept, each a full pipeline run with the shin reused, and every kept design is confirmed.
+  const design::Design d = design::load_design_file(BLUE_SOURCE_DIR "/examples/mini-biped.yaml");
+  sizing::SearchOptions o;
+  o.confirm = 1;
+  o.per_joint = true;
+  const sizing::SearchResult r =
+      sizing::run_search(d, sizing::build_space(d, {"motor=pololu_37d_12v_50,pololu_37d_12v_70"}, false), o);
+  REQUIRE(r.space.variables.size() == 4);
+  CHECK(r.space.variables[1].name == "motor knee");
+  CHECK(r.space.variables[1].paths == std::vector<std::string>{"robot.joints.r_knee.motor", "robot.joints.l_knee.motor"});
+  CHECK(r.per_joint_runs >= 3);  // at least one alternative per group, none evaluated twice
+  CHECK(r.per_joint_runs <= 3 * 3);
+  REQUIRE(r.best);
+  const sizing::Confirmation& best = r.confirmations[*r.best];
+  CHECK(best.full.passes());
+  const std::string text = sizing::sized_design_text(d, r, best.full);
+  // The joints' flow maps gain their motor, each line with its sized: note.
+  CHECK_THAT(text, Contains("upper: 120 deg, motor: pololu_37d_12v_"));
+  CHECK_THAT(text, Contains("# sized: motor added: pololu_37d_12v_"));
+  const design::Design sized = design::load_design_text(text, "sized.yaml");
+  REQUIRE(sized.dynamics);
+  for (const auto& j : sized.dynamics->robot.joints) CHECK(j.motor.has_value());
+}
+
+TEST_CASE("size: a varied key the file leaves out is added to its block map at the map's indentation",
+          "[tools][sizing][closed-form]") {
+  // The belt-only design without `efficiency:` (default 100 %): a --vary on it adds the key after
+  // the stage's first key, with its sized: note, and the text loads with the chosen value.
+  std::string t = kBeltOnly;
+  t.erase(t.find("      efficiency: 100 %\n"), std::string("      efficiency: 100 %\n").size());
+  const design::Design d = design::load_design_text(t, "belt_only.yaml");
+  const sizing::SearchResult r = search(d, {"transmission.stages.0.efficiency=100%,98%"});
+  sizing::Candidate c;
+  c.choice = {1};
+  const std::string text = sizing::sized_design_text(d, r, c);
+  CHECK_THAT(text, Contains("    - name: stage1\n      efficiency: 98 %  # sized: efficiency added: 98 %"));
+  const design::Design sized = design::load_design_text(text, "sized.yaml");
+  REQUIRE(sized.transmission);
+  CHECK_THAT(sized.transmission->stages[0].efficiency, WithinRel(0.98, 1e-12));
+}

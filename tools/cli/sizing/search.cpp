@@ -14,6 +14,7 @@
 #include <thread>
 
 #include "analysis/belt/belt_checks.hpp"
+#include "analysis/dynamics/spec.hpp"
 #include "analysis/input_error.hpp"
 #include "analysis/loads/actuator_loads.hpp"
 #include "reports/render.hpp"
@@ -235,6 +236,7 @@ Candidate summarise(const std::vector<Check>& checks, const reports::Results& re
 SearchResult run_search(const design::Design& design, const Space& space, const SearchOptions& options) {
   SearchResult r;
   r.space = space;
+  r.enumerated_variables = space.variables.size();
   r.objective = options.objective;
   auto say = [&](const std::string& s) {
     if (options.progress) options.progress(s);
@@ -400,6 +402,125 @@ SearchResult run_search(const design::Design& design, const Space& space, const 
   worker();
   for (auto& th : pool) th.join();
   r.screening_seconds = since(t1);
+
+  // 3b) Per-joint motors: coordinate descent over joint groups from the best candidate.
+  if (options.per_joint) {
+    auto tp = Clock::now();
+    const auto mv = std::find_if(space.variables.begin(), space.variables.end(),
+                                 [](const Variable& v) { return v.name == "motor"; });
+    const Candidate* start = !r.top.empty() ? &r.top.front() : (!r.misses.empty() ? &r.misses.front() : nullptr);
+    if (mv == space.variables.end() || !design.dynamics || !start) {
+      r.notes.push_back("--per-joint: nothing to refine (no motor variable, no dynamics, or no screened candidate)");
+    } else {
+      const std::size_t mi = static_cast<std::size_t>(mv - space.variables.begin());
+      // Joint groups: r_X with l_X (right_X with left_X), every other joint alone.
+      std::vector<std::pair<std::string, std::vector<std::string>>> groups;
+      std::set<std::string> taken;
+      const auto& joints = design.dynamics->robot.joints;
+      auto has = [&](const std::string& n) {
+        return std::any_of(joints.begin(), joints.end(), [&](const dynamics::JointSpec& j) { return j.name == n; });
+      };
+      for (const dynamics::JointSpec& j : joints) {
+        if (taken.count(j.name)) continue;
+        std::string base = j.name, other;
+        for (const auto& [a, b] : {std::pair<std::string, std::string>{"r_", "l_"}, {"l_", "r_"}, {"right_", "left_"},
+                                   {"left_", "right_"}})
+          if (j.name.rfind(a, 0) == 0 && has(b + j.name.substr(a.size()))) {
+            base = j.name.substr(a.size());
+            other = b + j.name.substr(a.size());
+          }
+        std::vector<std::string> members{j.name};
+        if (!other.empty()) members.push_back(other);
+        for (const std::string& m : members) taken.insert(m);
+        groups.emplace_back(base, members);
+      }
+      const std::size_t first_new = r.space.variables.size();
+      for (const auto& [name, members] : groups) {
+        Variable g;
+        g.name = "motor " + name;
+        for (const std::string& m : members) g.paths.push_back("robot.joints." + m + ".motor");
+        g.why = "per-joint motor (--per-joint), " + mv->why;
+        for (const auto& val : mv->values) g.values.push_back({val.at(0)});
+        g.reach = Reach::dynamics;
+        r.space.variables.push_back(std::move(g));
+      }
+      // Every candidate so far had one motor on every joint: its groups take that motor.
+      auto extend = [&](std::vector<std::size_t>& choice) {
+        if (choice.size() != first_new) return;
+        const std::size_t m = choice.at(mi);
+        choice.resize(r.space.variables.size(), m);
+      };
+      for (auto* list : {&r.top, &r.misses, &r.pareto})
+        for (Candidate& c : *list) extend(c.choice);
+      for (CheckBest& b : r.checks) extend(b.best_choice);
+      Candidate cur = *start;
+      extend(cur.choice);
+      // A change is kept only when strictly better (a tie keeps the motor it has).
+      auto improves = [&](const Candidate& a, const Candidate& b) {
+        if (!a.error.empty()) return false;
+        if (a.passes() != b.passes()) return a.passes();
+        if (!a.passes()) {
+          if (a.failing != b.failing) return a.failing < b.failing;
+          return a.shortfall < b.shortfall - 1e-12;
+        }
+        const double ma = std::isfinite(a.mass) ? a.mass : 0, mb = std::isfinite(b.mass) ? b.mass : 0;
+        if (options.objective == Objective::mass && std::abs(ma - mb) > 1e-9) return ma < mb;
+        return a.min_margin > b.min_margin + 1e-12;
+      };
+      // Designs already evaluated: every joint is in a group, so the uniform motor is moot.
+      auto key_of = [&](std::vector<std::size_t> choice) {
+        choice[mi] = 0;
+        return choice;
+      };
+      std::set<std::vector<std::size_t>> seen;
+      for (auto* list : {&r.top, &r.misses})
+        for (const Candidate& c : *list) seen.insert(key_of(c.choice));
+      auto evaluate = [&](const std::vector<std::size_t>& choice) {
+        Candidate c;
+        std::vector<Check> checks;
+        try {
+          Candidate probe;
+          probe.choice = choice;
+          const design::Design d = load_candidate(design, r.overrides(probe));
+          cli::PipelineOptions po;
+          po.quiet = true;
+          po.reuse = &r.baseline;
+          po.reuse_mass = true;  // a joint's motor does not change the bodies
+          const reports::Results res = cli::run_pipeline(d, po).results;
+          checks = res.checks;
+          c = summarise(checks, res);
+        } catch (const std::exception& e) {
+          c.error = what_of(e);
+        }
+        c.choice = choice;
+        ++r.per_joint_runs;
+        acc.add(c, &checks);
+        return c;
+      };
+      say("blue size: per-joint motors over " + std::to_string(groups.size()) + " joint groups from " + r.describe(cur));
+      for (int pass = 0; pass < options.per_joint_passes; ++pass) {
+        bool changed = false;
+        for (std::size_t gi = first_new; gi < r.space.variables.size(); ++gi) {
+          for (std::size_t k = 0; k < r.space.variables[gi].values.size(); ++k) {
+            if (k == cur.choice[gi]) continue;
+            std::vector<std::size_t> choice = cur.choice;
+            choice[gi] = k;
+            if (!seen.insert(key_of(choice)).second) continue;
+            const Candidate c = evaluate(choice);
+            if (improves(c, cur)) {
+              cur = c;
+              changed = true;
+            }
+          }
+          say("blue size: per-joint sweep " + std::to_string(pass + 1) + ", " + r.space.variables[gi].name + " = " +
+              r.space.variables[gi].value_text(cur.choice[gi]) + " (" + std::to_string(r.per_joint_runs) + " runs, " +
+              (cur.passes() ? "passes" : std::to_string(cur.failing) + " failing") + ")");
+        }
+        if (!changed) break;
+      }
+    }
+    r.per_joint_seconds = since(tp);
+  }
 
   // 4) Confirmation: the full pipeline on the written design text of the best candidates.
   auto t2 = Clock::now();

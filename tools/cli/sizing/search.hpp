@@ -17,6 +17,13 @@
 ///      transmission stage's code (belt::run_transmission_checks) on that outer run's loads.
 ///      A candidate's checks are the outer run's other checks plus these: the same code and the
 ///      same numbers as `blue check` on it, but for the shin optimization, held fixed.
+///   3b) per-joint motors (SearchOptions::per_joint): a motor variable per joint group (a
+///      left/right pair shares one) is added to the space, every earlier candidate keeps its
+///      uniform motor there, and from the best candidate each group in turn tries every model
+///      with the others fixed, keeping a change that is better (a pass over a miss, then the
+///      objective; between misses fewer failing checks), until a sweep changes nothing. The
+///      catalogue to the power of the group count is too many to enumerate (13^3 = 2197 full
+///      runs for BLUE); descent needs a few dozen, and its result is confirmed like any other.
 ///   4) confirmation: the best candidates (objective order) are written as design files and
 ///      checked by the full pipeline, shin optimization included; only a candidate that passes
 ///      there is reported as passing.
@@ -58,6 +65,11 @@ struct SearchOptions {
   unsigned long long max_candidates = 500000;  ///< larger spaces are refused
   int threads = 1;           ///< screening threads (outer combinations in parallel), >= 1
   double binding_margin = 0.10;  ///< a passing check with margin below this is binding at the optimum
+  /// After the enumeration, choose each joint's motor (left/right pairs `r_X`/`l_X` together) by
+  /// coordinate descent from the best candidate over the motor variable's models
+  /// (`robot.joints.NAME.motor`); see run_search.
+  bool per_joint = false;
+  int per_joint_passes = 3;  ///< coordinate-descent sweeps at most
   /// Progress lines (candidates screened / confirmed, best so far); may be empty.
   std::function<void(const std::string&)> progress;
   /// Called after each screened candidate with the count so far (benchmarks sample memory here).
@@ -122,6 +134,9 @@ struct SearchResult {
   std::vector<Confirmation> confirmations;  ///< in the order run
   std::optional<std::size_t> best;    ///< index into confirmations of the confirmed optimum
   unsigned long long screened = 0, errors = 0, outer_runs = 0, passing = 0;
+  unsigned long long per_joint_runs = 0;  ///< pipeline runs of the per-joint refinement (in `screened` too)
+  std::size_t enumerated_variables = 0;   ///< variables of the enumeration (the per-joint groups follow them)
+  double per_joint_seconds = 0;
   std::vector<std::pair<std::string, std::string>> error_samples;  ///< (candidate, reason)
   double baseline_seconds = 0, screening_seconds = 0, confirm_seconds = 0;
   std::vector<std::string> notes;

@@ -63,17 +63,27 @@ std::string objective_text(const SearchResult& r) {
 
 // The numbers of the run, one line each.
 std::vector<std::string> run_lines(const SearchResult& r) {
-  const double rate = r.screening_seconds > 0 ? r.screened / r.screening_seconds : 0;
-  return {"objective: " + objective_text(r),
-          "space: " + std::to_string(r.space.size()) + " candidates over " + std::to_string(r.space.variables.size()) +
+  const unsigned long long enumerated = r.screened - r.per_joint_runs;
+  const double rate = r.screening_seconds > 0 ? enumerated / r.screening_seconds : 0;
+  unsigned long long size = 1;
+  for (std::size_t i = 0; i < r.enumerated_variables && i < r.space.variables.size(); ++i)
+    size *= r.space.variables[i].values.size();
+  std::vector<std::string> lines = {
+          "objective: " + objective_text(r),
+          "space: " + std::to_string(size) + " candidates over " + std::to_string(r.enumerated_variables) +
               " variables",
-          "screened: " + std::to_string(r.screened) + " candidates (" + std::to_string(r.outer_runs) +
+          "screened: " + std::to_string(enumerated) + " candidates (" + std::to_string(r.outer_runs) +
               " pipeline runs, " + std::to_string(r.passing) + " pass, " + std::to_string(r.errors) + " errors) in " +
               reports::format_number(r.screening_seconds, 3) + " s (" + reports::format_number(rate, 3) +
               " candidates/s)",
           "checked in full: " + std::to_string(r.confirmations.size()) + " candidates in " +
               reports::format_number(r.confirm_seconds, 3) + " s (baseline full check " +
               reports::format_number(r.baseline_seconds, 3) + " s)"};
+  if (r.per_joint_runs > 0)
+    lines.insert(lines.begin() + 3, "per-joint motors: " + std::to_string(r.space.variables.size() - r.enumerated_variables) +
+                                        " joint groups by coordinate descent, " + std::to_string(r.per_joint_runs) +
+                                        " pipeline runs in " + reports::format_number(r.per_joint_seconds, 3) + " s");
+  return lines;
 }
 
 }  // namespace
@@ -104,6 +114,8 @@ nlohmann::json to_json(const SearchResult& r, const std::string& sized_path) {
   j["passing"] = r.passing;
   j["errors"] = r.errors;
   j["outer_runs"] = r.outer_runs;
+  j["per_joint_runs"] = r.per_joint_runs;
+  j["per_joint_seconds"] = r.per_joint_seconds;
   j["seconds"] = {{"baseline", r.baseline_seconds}, {"screening", r.screening_seconds}, {"confirmation", r.confirm_seconds}};
   j["candidates_per_second"] = r.screening_seconds > 0 ? r.screened / r.screening_seconds : 0.0;
   j["baseline"] = {{"verdict", to_string(r.baseline.verdict())},

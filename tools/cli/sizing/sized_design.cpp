@@ -74,6 +74,29 @@ bool same_value(const std::string& a, const std::string& b) {
   }
 }
 
+// The position of the '}' that closes the flow map opening at `open` ('{'), or npos.
+std::size_t closing_brace(const std::string& text, std::size_t open) {
+  int depth = 0;
+  char quote = 0;
+  for (std::size_t i = open; i < text.size(); ++i) {
+    const char c = text[i];
+    if (quote) {
+      if (c == quote) quote = 0;
+      continue;
+    }
+    if (c == '"' || c == '\'') quote = c;
+    else if (c == '{' || c == '[') ++depth;
+    else if (c == '}' || c == ']') {
+      if (--depth == 0) return c == '}' ? i : std::string::npos;
+    }
+  }
+  return std::string::npos;
+}
+
+int line_of(const std::string& text, std::size_t pos) {
+  return static_cast<int>(std::count(text.begin(), text.begin() + static_cast<std::ptrdiff_t>(std::min(pos, text.size())), '\n'));
+}
+
 }  // namespace
 
 std::string sized_design_text(const design::Design& design, const SearchResult& result, const Candidate& c) {
@@ -95,10 +118,40 @@ std::string sized_design_text(const design::Design& design, const SearchResult& 
   std::map<std::string, std::size_t> last;
   for (std::size_t k = 0; k < changes.size(); ++k) last[changes[k].o.path] = k;
   std::vector<Edit> edits;
+  std::map<int, std::vector<std::string>> added_lines;  // block-map keys the file leaves out, after line N
   for (std::size_t k = 0; k < changes.size(); ++k) {
     if (last[changes[k].o.path] != k) continue;
     const design::Override& o = changes[k].o;
     const YAML::Node n = design::node_at_path(root, o.path);
+    const std::string key = o.path.substr(o.path.rfind('.') + 1);
+    if (!n) {
+      // A key the file leaves out (a joint's own motor): added to its map, in the map's style.
+      const std::size_t dot = o.path.rfind('.');
+      const YAML::Node parent = dot == std::string::npos ? YAML::Node() : design::node_at_path(root, o.path.substr(0, dot));
+      if (parent && parent.IsMap() && parent.Mark().pos >= 0) {
+        const std::string note = key + " added: " + o.value + " (" + changes[k].why + ")";
+        const auto at = static_cast<std::size_t>(parent.Mark().pos);
+        if (parent.Style() == YAML::EmitterStyle::Flow && at < text.size() && text[at] == '{') {
+          const std::size_t close = closing_brace(text, at);
+          if (close != std::string::npos) {
+            Edit e;
+            e.pos = close;
+            e.len = 0;
+            e.text = ", " + key + ": " + yaml_token(o.value);
+            e.line = line_of(text, close);
+            e.note = note;
+            edits.push_back(e);
+            continue;
+          }
+        } else if (parent.size() > 0 && parent.begin()->second.IsScalar()) {
+          // After the map's first key (a one-line scalar), at its indentation.
+          const YAML::Mark fk = parent.begin()->first.Mark();
+          added_lines[fk.line].push_back(std::string(static_cast<std::size_t>(fk.column), ' ') + key + ": " +
+                                         yaml_token(o.value) + "  # sized: " + note);
+          continue;
+        }
+      }
+    }
     if (!n || !n.IsScalar())
       throw InputError("sized.yaml: " + o.path + " is not a value the design file states; state it in the file (at "
                        "its current value) so that blue size can write the sized value there");
@@ -110,7 +163,6 @@ std::string sized_design_text(const design::Design& design, const SearchResult& 
     e.len = token_length(text, e.pos, n.Scalar(), o.path);
     e.text = yaml_token(o.value);
     e.line = m.line;
-    const std::string key = o.path.substr(o.path.rfind('.') + 1);
     e.note = key + " " + n.Scalar() + " -> " + o.value + " (" + changes[k].why + ")";
     edits.push_back(e);
   }
@@ -146,6 +198,9 @@ std::string sized_design_text(const design::Design& design, const SearchResult& 
       line = code + "  # " + note;
     }
     o << line << '\n';
+    auto add = added_lines.find(ln - 1);
+    if (add != added_lines.end())
+      for (const std::string& l : add->second) o << l << '\n';
   }
   return o.str();
 }

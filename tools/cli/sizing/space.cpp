@@ -220,7 +220,8 @@ Space default_space(const design::Design& d) {
     }
     if (c.values.size() > 1) s.variables.push_back(c);
     s.notes.push_back("per-joint motors are not varied by default (the catalogue to the power of the joint count); "
-                      "--vary robot.joints.NAME.motor=M1,M2 adds one joint");
+                      "--per-joint chooses them by descent after the enumeration; --vary robot.joints.NAME.motor=M1,M2 "
+                      "enumerates one joint");
   }
   // Belt stages: tooth pairs that fit the belt, and stock widths.
   if (d.transmission) {
