@@ -170,8 +170,18 @@ void trace_sources(std::vector<Check>& checks, const std::string& design_text, c
   const std::vector<Stated> stated = stated_values(design_text, design_file, overrides);
   for (Check& c : checks) {
     const std::set<std::string> id_words = words(c.id);
+    // A check may name the design path of an input (input_sources[i].path with no kind yet):
+    // that path's line is taken as is; the others are traced by value.
+    std::vector<SourceRef> hints = std::move(c.input_sources);
     c.input_sources.clear();
-    for (const Quantity& q : c.inputs) {
+    for (std::size_t i = 0; i < c.inputs.size(); ++i) {
+      const Quantity& q = c.inputs[i];
+      if (i < hints.size() && hints[i].kind.empty() && !hints[i].path.empty()) {
+        const auto it = std::find_if(stated.begin(), stated.end(),
+                                     [&](const Stated& st) { return st.ref.path == hints[i].path; });
+        c.input_sources.push_back(it != stated.end() ? it->ref : SourceRef{"computed", "", 0, "", 0});
+        continue;
+      }
       std::set<std::string> ctx = id_words;
       for (const std::string& w : words(q.name)) ctx.insert(w);
       c.input_sources.push_back(trace(q.value, q.unit, ctx, stated));

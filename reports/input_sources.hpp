@@ -12,7 +12,9 @@
 /// When several stated values are equal, the one whose path shares the most words with the
 /// check's id and the input's name is taken (ties: the first in the file), and `others` counts
 /// the equally good ones, so an ambiguous trace says so instead of guessing silently. Zero is
-/// never traced (too many values are zero): a zero input is "computed".
+/// never traced (too many values are zero): a zero input is "computed". A check that knows the
+/// design path of an input may say so (Check::input_sources[i] = {"", path}); that path's line
+/// is then taken as is (a bare tooth count cannot be traced by value alone).
 #include <string>
 
 #include "analysis/check_result.hpp"

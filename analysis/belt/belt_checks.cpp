@@ -198,6 +198,10 @@ TransmissionResult run_belt_checks(const design::Design& design, const loads::Ac
     c.inputs = {{"N1", static_cast<double>(p1.driver_teeth), ""}, {"N2", static_cast<double>(p1.driven_teeth), ""},
                 {"N3", static_cast<double>(p2.driver_teeth), ""}, {"N4", static_cast<double>(p2.driven_teeth), ""},
                 {"P", t.input_power, "W"}, {"rows", static_cast<double>(n), ""}};
+    // The tooth counts' design lines (bare numbers, so named here rather than traced by value).
+    for (const char* f : {"stages[0].driver_teeth", "stages[0].driven_teeth", "stages[1].driver_teeth",
+                          "stages[1].driven_teeth", "input_power"})
+      c.input_sources.push_back({"", std::string("transmission.") + f, 0, "", 0});
     c.notes.push_back(std::to_string(reproduced) + " of " + std::to_string(n) + " rows round to every printed value; " +
                       std::to_string(last_digit_only) + " more differ by at most one unit in the last digit");
     for (const auto& row : r.audit->rows)

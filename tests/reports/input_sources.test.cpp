@@ -101,3 +101,15 @@ TEST_CASE("trace_sources: on the BLUE design the internal shaft's Se is the assu
   CHECK(checks[1].input_sources[0].kind == "library");
   CHECK(checks[1].input_sources[0].path == "materials.silver_steel.ultimate_strength");
 }
+
+TEST_CASE("trace_sources: an input whose check names its design path takes that line, whatever its value",
+          "[reports][sources]") {
+  // A bare 0.6 cannot be traced by value for femur.bending (no word in common), but named it is.
+  std::vector<Check> checks{card("femur.bending", {{"k", 0.6, ""}, {"x", 1.5, ""}}, 3, "")};
+  checks[0].input_sources = {{"", "transmission.stages[0].installation_factor", 0, "", 0},
+                             {"", "transmission.no_such_value", 0, "", 0}};
+  reports::trace_sources(checks, kDesign, "trace.yaml", {});
+  CHECK(checks[0].input_sources[0].kind == "assumed");
+  CHECK(checks[0].input_sources[0].line == 11);
+  CHECK(checks[0].input_sources[1].kind == "computed");  // a path the file does not state
+}
