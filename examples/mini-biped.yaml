@@ -40,10 +40,10 @@ requirements:
 shin:
   domain:
     width: shin_width          # robot.dimensions (assumed: no shin dimensions in the paper)
-    length: shin - foot_length + 2*shin_end_margin   # hole spacing (knee axis to foot piece) plus the end margins: 160 mm
+    length: shin - foot_length + 2*shin_end_margin   # hole spacing (knee axis to foot piece) plus the end margins: 120 mm
     thickness: shin_thickness  # robot.dimensions: plate thickness (2D plane stress; 3D box depth)
-  element_size: 1 mm    # assumed: 2D grid of 40 x 160 elements (a Ø8 hole is 8 elements across)
-  element_size_3d: 2 mm # assumed: 3D grid of 20 x 80 x 5 elements (direct solver in seconds)
+  element_size: 1 mm    # assumed: 2D grid of 50 x 120 elements (a Ø8 hole is 8 elements across)
+  element_size_3d: 2 mm # assumed: 3D grid of 25 x 60 x 8 elements
   fixed_face: ymax      # assumed: the paper's "front face" read as the mounting face at the knee end
   fix_holes_on_fixed_face: true  # paper: the face is fixed "together with its holes"
   holes:
@@ -80,26 +80,26 @@ bodies:
   links:
     - name: r_shin
       frame: 0
-      description: right (stance) shin, fixed to the world; knee axis at x = 200 mm, point foot at the origin
+      description: right (stance) shin, fixed to the world; knee axis at x = 130 mm, point foot at the origin
       parts:
           - {name: shin, solid: {shape: extrusion, rectangle: [shin - foot_length + 2*shin_end_margin, shin_width], holes: [{center: [-(shin - foot_length)/2, 0 mm], diameter: 8 mm}, {center: [(shin - foot_length)/2, 0 mm], diameter: 8 mm}], length: shin_thickness}, pose: {xyz: [(shin + foot_length)/2, 0 mm, 0 mm], rpy: [0 deg, 0 deg, 180 deg]},
-             optimized_shin: true, optimized_pose: {xyz: [foot_length - shin_end_margin, shin_width/2, -shin_thickness/2], rpy: [0 deg, 0 deg, -90 deg]}}  # stand-in: the shin section's 40 x 160 x 10 mm domain as a solid plate with its two 8 mm holes (paper: 8 mm holes), replaced by the optimizer's mesh (domain coordinates [m], origin at the domain corner, upper hole at the knee axis)
+             optimized_shin: true, optimized_pose: {xyz: [foot_length - shin_end_margin, shin_width/2, -shin_thickness/2], rpy: [0 deg, 0 deg, -90 deg]}}  # stand-in: the shin section's 50 x 120 x 16 mm domain as a solid plate with its two 8 mm holes (paper: 8 mm holes), replaced by the optimizer's mesh (domain coordinates [m], origin at the domain corner, upper hole at the knee axis)
           - {name: foot, solid: {shape: box, size: [foot_length, 20 mm, 10 mm]}, pose: {xyz: [foot_length/2, 0 mm, 0 mm]}}  # assumed: printed foot piece from the lower hole to the point foot, PLA 90 %
           - {name: foot_tip, purchased: {mass: 0.01 kg, shape: point}, pose: {xyz: [0 mm, 0 mm, 0 mm]}}  # assumed: rubber tip at the point foot
           - {name: r_knee_shaft, solid: {shape: cylinder, diameter: 8 mm, length: 60 mm}, material: silver_steel, pose: {xyz: [shin, 0 mm, 0 mm], rpy: [0 deg, 0 deg, 0 deg]}}  # assumed: 8 mm output shaft, fixed to the driven body
     - name: A
       frame: 1
-      description: right femur with the right knee and hip-flexion actuators; knee axis at x = 0, hip at 200 mm
+      description: right femur with the right knee and hip-flexion actuators; knee axis at x = 0, hip at 130 mm
       parts:
           - {name: femur_plate_inner, solid: {shape: extrusion, rectangle: [femur + 40 mm, 50 mm], holes: [{center: [-femur/2, 0 mm], diameter: 22 mm}, {center: [femur/2, 0 mm], diameter: 22 mm}], length: 5 mm}, pose: {xyz: [femur/2, 0 mm, -37.5 mm]}}  # assumed: side plate, PLA 90 %
           - {name: femur_plate_outer, solid: {shape: extrusion, rectangle: [femur + 40 mm, 50 mm], holes: [{center: [-femur/2, 0 mm], diameter: 22 mm}, {center: [femur/2, 0 mm], diameter: 22 mm}], length: 5 mm}, pose: {xyz: [femur/2, 0 mm, 37.5 mm]}}  # assumed: side plate, PLA 90 %
           - {name: knee_actuator_motor, purchased: {mass: 0.20 kg, shape: cylinder, diameter: 37 mm, length: 65 mm}, pose: {xyz: [40 mm, 0 mm, 0 mm]}}  # assumed: 12 V 37 mm gear motor ~0.2 kg (brief), axis along the joint axis
           - {name: knee_actuator_base, solid: {shape: extrusion, rectangle: [70 mm, 50 mm], holes: [{center: [-20 mm, 0 mm], diameter: 22 mm}, {center: [20 mm, 0 mm], diameter: 12 mm}], length: 10 mm}, pose: {xyz: [20 mm, 0 mm, -29 mm]}}  # assumed: printed actuator base (paper fig. MechanicalActuator), PLA 90 %
-          - {name: knee_actuator_belts, purchased: {mass: 0.03 kg, shape: point}, pose: {xyz: [20 mm, 0 mm, -30 mm]}}  # assumed: two XL belts and four pulleys
+          - {name: knee_actuator_belts, purchased: {mass: 0.03 kg, shape: point}, pose: {xyz: [20 mm, 0 mm, -30 mm]}}  # assumed: two HTD 5M belts and four pulleys
           - {name: knee_actuator_bearings, purchased: {mass: 0.024 kg, shape: tube, diameter: 22 mm, inner_diameter: 8 mm, length: 14 mm}, pose: {xyz: [0 mm, 0 mm, -40 mm]}}  # assumed: two 608 bearings, 12 g each, at the output axis
           - {name: hip_actuator_motor, purchased: {mass: 0.20 kg, shape: cylinder, diameter: 37 mm, length: 65 mm}, pose: {xyz: [femur - 40 mm, 0 mm, 0 mm]}}  # assumed: 12 V 37 mm gear motor ~0.2 kg (brief), axis along the joint axis
           - {name: hip_actuator_base, solid: {shape: extrusion, rectangle: [70 mm, 50 mm], holes: [{center: [20 mm, 0 mm], diameter: 22 mm}, {center: [-20 mm, 0 mm], diameter: 12 mm}], length: 10 mm}, pose: {xyz: [femur - 20 mm, 0 mm, -29 mm]}}  # assumed: printed actuator base (paper fig. MechanicalActuator), PLA 90 %
-          - {name: hip_actuator_belts, purchased: {mass: 0.03 kg, shape: point}, pose: {xyz: [femur - 20 mm, 0 mm, -30 mm]}}  # assumed: two XL belts and four pulleys
+          - {name: hip_actuator_belts, purchased: {mass: 0.03 kg, shape: point}, pose: {xyz: [femur - 20 mm, 0 mm, -30 mm]}}  # assumed: two HTD 5M belts and four pulleys
           - {name: hip_actuator_bearings, purchased: {mass: 0.024 kg, shape: tube, diameter: 22 mm, inner_diameter: 8 mm, length: 14 mm}, pose: {xyz: [femur, 0 mm, -40 mm]}}  # assumed: two 608 bearings, 12 g each, at the output axis
     - name: B
       frame: 2
@@ -111,17 +111,17 @@ bodies:
           - {name: abduction_shaft, solid: {shape: cylinder, diameter: 8 mm, length: 60 mm}, material: silver_steel, pose: {xyz: [hip_offset, 0 mm, 0 mm], rpy: [90 deg, 0 deg, 0 deg]}}  # assumed: 8 mm output shaft, fixed to the driven body
     - name: C
       frame: 3
-      description: pelvis with both abduction actuators and the electronics; abduction axes at x = 0 and 160 mm
+      description: pelvis with both abduction actuators and the electronics; abduction axes at x = 0 and 120 mm
       parts:
           - {name: pelvis_plate_inner, solid: {shape: extrusion, rectangle: [2*pelvis_half_width + 40 mm, 60 mm], holes: [{center: [-pelvis_half_width, 0 mm], diameter: 22 mm}, {center: [pelvis_half_width, 0 mm], diameter: 22 mm}], length: 5 mm}, pose: {xyz: [pelvis_half_width, 20 mm, -37.5 mm]}}  # assumed: side plate, PLA 90 %
           - {name: pelvis_plate_outer, solid: {shape: extrusion, rectangle: [2*pelvis_half_width + 40 mm, 60 mm], holes: [{center: [-pelvis_half_width, 0 mm], diameter: 22 mm}, {center: [pelvis_half_width, 0 mm], diameter: 22 mm}], length: 5 mm}, pose: {xyz: [pelvis_half_width, 20 mm, 37.5 mm]}}  # assumed: side plate, PLA 90 %
           - {name: r_abduction_actuator_motor, purchased: {mass: 0.20 kg, shape: cylinder, diameter: 37 mm, length: 65 mm}, pose: {xyz: [40 mm, 20 mm, 0 mm]}}  # assumed: 12 V 37 mm gear motor ~0.2 kg (brief), axis along the joint axis
           - {name: r_abduction_actuator_base, solid: {shape: extrusion, rectangle: [70 mm, 50 mm], holes: [{center: [-20 mm, 0 mm], diameter: 22 mm}, {center: [20 mm, 0 mm], diameter: 12 mm}], length: 10 mm}, pose: {xyz: [20 mm, 20 mm, -29 mm]}}  # assumed: printed actuator base (paper fig. MechanicalActuator), PLA 90 %
-          - {name: r_abduction_actuator_belts, purchased: {mass: 0.03 kg, shape: point}, pose: {xyz: [20 mm, 20 mm, -30 mm]}}  # assumed: two XL belts and four pulleys
+          - {name: r_abduction_actuator_belts, purchased: {mass: 0.03 kg, shape: point}, pose: {xyz: [20 mm, 20 mm, -30 mm]}}  # assumed: two HTD 5M belts and four pulleys
           - {name: r_abduction_actuator_bearings, purchased: {mass: 0.024 kg, shape: tube, diameter: 22 mm, inner_diameter: 8 mm, length: 14 mm}, pose: {xyz: [0 mm, 20 mm, -40 mm]}}  # assumed: two 608 bearings, 12 g each, at the output axis
           - {name: l_abduction_actuator_motor, purchased: {mass: 0.20 kg, shape: cylinder, diameter: 37 mm, length: 65 mm}, pose: {xyz: [2*pelvis_half_width - 40 mm, 20 mm, 0 mm]}}  # assumed: 12 V 37 mm gear motor ~0.2 kg (brief), axis along the joint axis
           - {name: l_abduction_actuator_base, solid: {shape: extrusion, rectangle: [70 mm, 50 mm], holes: [{center: [20 mm, 0 mm], diameter: 22 mm}, {center: [-20 mm, 0 mm], diameter: 12 mm}], length: 10 mm}, pose: {xyz: [2*pelvis_half_width - 20 mm, 20 mm, -29 mm]}}  # assumed: printed actuator base (paper fig. MechanicalActuator), PLA 90 %
-          - {name: l_abduction_actuator_belts, purchased: {mass: 0.03 kg, shape: point}, pose: {xyz: [2*pelvis_half_width - 20 mm, 20 mm, -30 mm]}}  # assumed: two XL belts and four pulleys
+          - {name: l_abduction_actuator_belts, purchased: {mass: 0.03 kg, shape: point}, pose: {xyz: [2*pelvis_half_width - 20 mm, 20 mm, -30 mm]}}  # assumed: two HTD 5M belts and four pulleys
           - {name: l_abduction_actuator_bearings, purchased: {mass: 0.024 kg, shape: tube, diameter: 22 mm, inner_diameter: 8 mm, length: 14 mm}, pose: {xyz: [2*pelvis_half_width, 20 mm, -40 mm]}}  # assumed: two 608 bearings, 12 g each, at the output axis
           - {name: electronics, purchased: {mass: 0.10 kg, shape: box, size: [60 mm, 50 mm, 30 mm]}, pose: {xyz: [pelvis_half_width, 45 mm, 0 mm]}}  # assumed: Arduino Nano (7 g), L298N module (~30 g), wiring (paper, experimental test)
     - name: D
@@ -134,24 +134,24 @@ bodies:
           - {name: hip_flexion_shaft, solid: {shape: cylinder, diameter: 8 mm, length: 60 mm}, material: silver_steel, pose: {xyz: [hip_offset, 0 mm, 0 mm], rpy: [90 deg, 0 deg, 0 deg]}}  # assumed: 8 mm output shaft, fixed to the driven body
     - name: E
       frame: 5
-      description: left femur with the left hip-flexion and knee actuators; hip axis at x = 0, knee at 200 mm
+      description: left femur with the left hip-flexion and knee actuators; hip axis at x = 0, knee at 130 mm
       parts:
           - {name: femur_plate_inner, solid: {shape: extrusion, rectangle: [femur + 40 mm, 50 mm], holes: [{center: [-femur/2, 0 mm], diameter: 22 mm}, {center: [femur/2, 0 mm], diameter: 22 mm}], length: 5 mm}, pose: {xyz: [femur/2, 0 mm, -37.5 mm]}}  # assumed: side plate, PLA 90 %
           - {name: femur_plate_outer, solid: {shape: extrusion, rectangle: [femur + 40 mm, 50 mm], holes: [{center: [-femur/2, 0 mm], diameter: 22 mm}, {center: [femur/2, 0 mm], diameter: 22 mm}], length: 5 mm}, pose: {xyz: [femur/2, 0 mm, 37.5 mm]}}  # assumed: side plate, PLA 90 %
           - {name: hip_actuator_motor, purchased: {mass: 0.20 kg, shape: cylinder, diameter: 37 mm, length: 65 mm}, pose: {xyz: [40 mm, 0 mm, 0 mm]}}  # assumed: 12 V 37 mm gear motor ~0.2 kg (brief), axis along the joint axis
           - {name: hip_actuator_base, solid: {shape: extrusion, rectangle: [70 mm, 50 mm], holes: [{center: [-20 mm, 0 mm], diameter: 22 mm}, {center: [20 mm, 0 mm], diameter: 12 mm}], length: 10 mm}, pose: {xyz: [20 mm, 0 mm, -29 mm]}}  # assumed: printed actuator base (paper fig. MechanicalActuator), PLA 90 %
-          - {name: hip_actuator_belts, purchased: {mass: 0.03 kg, shape: point}, pose: {xyz: [20 mm, 0 mm, -30 mm]}}  # assumed: two XL belts and four pulleys
+          - {name: hip_actuator_belts, purchased: {mass: 0.03 kg, shape: point}, pose: {xyz: [20 mm, 0 mm, -30 mm]}}  # assumed: two HTD 5M belts and four pulleys
           - {name: hip_actuator_bearings, purchased: {mass: 0.024 kg, shape: tube, diameter: 22 mm, inner_diameter: 8 mm, length: 14 mm}, pose: {xyz: [0 mm, 0 mm, -40 mm]}}  # assumed: two 608 bearings, 12 g each, at the output axis
           - {name: knee_actuator_motor, purchased: {mass: 0.20 kg, shape: cylinder, diameter: 37 mm, length: 65 mm}, pose: {xyz: [femur - 40 mm, 0 mm, 0 mm]}}  # assumed: 12 V 37 mm gear motor ~0.2 kg (brief), axis along the joint axis
           - {name: knee_actuator_base, solid: {shape: extrusion, rectangle: [70 mm, 50 mm], holes: [{center: [20 mm, 0 mm], diameter: 22 mm}, {center: [-20 mm, 0 mm], diameter: 12 mm}], length: 10 mm}, pose: {xyz: [femur - 20 mm, 0 mm, -29 mm]}}  # assumed: printed actuator base (paper fig. MechanicalActuator), PLA 90 %
-          - {name: knee_actuator_belts, purchased: {mass: 0.03 kg, shape: point}, pose: {xyz: [femur - 20 mm, 0 mm, -30 mm]}}  # assumed: two XL belts and four pulleys
+          - {name: knee_actuator_belts, purchased: {mass: 0.03 kg, shape: point}, pose: {xyz: [femur - 20 mm, 0 mm, -30 mm]}}  # assumed: two HTD 5M belts and four pulleys
           - {name: knee_actuator_bearings, purchased: {mass: 0.024 kg, shape: tube, diameter: 22 mm, inner_diameter: 8 mm, length: 14 mm}, pose: {xyz: [femur, 0 mm, -40 mm]}}  # assumed: two 608 bearings, 12 g each, at the output axis
     - name: F
       frame: 6
-      description: left (swing) shin; knee axis at the origin, point foot at x = 200 mm
+      description: left (swing) shin; knee axis at the origin, point foot at x = 130 mm
       parts:
           - {name: shin, solid: {shape: extrusion, rectangle: [shin - foot_length + 2*shin_end_margin, shin_width], holes: [{center: [-(shin - foot_length)/2, 0 mm], diameter: 8 mm}, {center: [(shin - foot_length)/2, 0 mm], diameter: 8 mm}], length: shin_thickness}, pose: {xyz: [(shin - foot_length)/2, 0 mm, 0 mm], rpy: [0 deg, 0 deg, 0 deg]},
-             optimized_shin: true, optimized_pose: {xyz: [shin - foot_length + shin_end_margin, -shin_width/2, -shin_thickness/2], rpy: [0 deg, 0 deg, 90 deg]}}  # stand-in: the shin section's 40 x 160 x 10 mm domain as a solid plate with its two 8 mm holes (paper: 8 mm holes), replaced by the optimizer's mesh (domain coordinates [m], origin at the domain corner, upper hole at the knee axis)
+             optimized_shin: true, optimized_pose: {xyz: [shin - foot_length + shin_end_margin, -shin_width/2, -shin_thickness/2], rpy: [0 deg, 0 deg, 90 deg]}}  # stand-in: the shin section's 50 x 120 x 16 mm domain as a solid plate with its two 8 mm holes (paper: 8 mm holes), replaced by the optimizer's mesh (domain coordinates [m], origin at the domain corner, upper hole at the knee axis)
           - {name: foot, solid: {shape: box, size: [foot_length, 20 mm, 10 mm]}, pose: {xyz: [shin - foot_length/2, 0 mm, 0 mm]}}  # assumed: printed foot piece from the lower hole to the point foot, PLA 90 %
           - {name: foot_tip, purchased: {mass: 0.01 kg, shape: point}, pose: {xyz: [shin, 0 mm, 0 mm]}}  # assumed: rubber tip at the point foot
           - {name: l_knee_shaft, solid: {shape: cylinder, diameter: 8 mm, length: 60 mm}, material: silver_steel, pose: {xyz: [0 mm, 0 mm, 0 mm], rpy: [0 deg, 0 deg, 0 deg]}}  # assumed: 8 mm output shaft, fixed to the driven body
@@ -269,7 +269,7 @@ transmission:
       belt: 200-5M              # assumed: 40 teeth
       driver_teeth: 15          # assumed: a first choice; `blue belt solve` lists the stock pairs that fit 200-5M
       driven_teeth: 20          # assumed: see driver_teeth
-      efficiency: 98 %          # assumed: a typical XL timing-belt stage (the paper's table neglects losses; it is reproduced lossless)
+      efficiency: 98 %          # assumed: a typical timing-belt stage
       installation_factor: 0.6  # assumed: installed span tension 0.6 Te, so the slack side keeps 0.1 Te (T1 = 1.1 Te)
       belt_width: 15 mm         # assumed: stock HTD 5M width
     - name: stage2
@@ -277,7 +277,7 @@ transmission:
       belt: 300-5M              # assumed: 60 teeth
       driver_teeth: 21          # assumed: a first choice for 300-5M
       driven_teeth: 40          # assumed: see driver_teeth
-      efficiency: 98 %          # assumed: a typical XL timing-belt stage (the paper's table neglects losses; it is reproduced lossless)
+      efficiency: 98 %          # assumed: a typical timing-belt stage
       installation_factor: 0.6  # assumed: as stage1
       belt_width: 15 mm         # assumed: as stage1
   transmission_shaft:           # paper: "Transmission axis design", silver steel, ASME-elliptic
@@ -297,8 +297,8 @@ transmission:
       - {at: 30 mm, kind: shoulder, fillet_radius: 0.3 mm}  # assumed: as above
     bearings: [3 mm, 49 mm]     # assumed: 6 mm wide bearings (e.g. 626) at the shaft ends
     pulleys:
-      - {stage: stage1, side: driven, at: 13 mm, toward: 0 deg, mass: 15 g}  # assumed: 20T XL aluminium pulley, motor on the same side as the output (belt pulls add: conservative)
-      - {stage: stage2, side: driver, at: 39 mm, toward: 0 deg, mass: 15 g}  # assumed: 21T XL aluminium pulley
+      - {stage: stage1, side: driven, at: 13 mm, toward: 0 deg, mass: 15 g}  # assumed: HTD 5M aluminium pulley, motor on the same side as the output (belt pulls add: conservative)
+      - {stage: stage2, side: driver, at: 39 mm, toward: 0 deg, mass: 15 g}  # assumed: HTD 5M aluminium pulley
   internal_shaft:               # paper: "Internal axis design", hollow, PLA 90 % infill, T_a equation
     material: pla_90            # paper: PLA printed at 90 % infill
     endurance_limit: 15 MPa     # assumed: fully reversed fatigue strength of printed PLA at 1e6 cycles, about a third of its Sut
@@ -315,7 +315,7 @@ transmission:
       - {at: 24 mm, kind: shoulder, fillet_radius: 1 mm}  # assumed
     bearings: [4 mm, 32 mm]     # assumed
     pulleys:
-      - {stage: stage2, side: driven, at: 18 mm, toward: 180 deg, mass: 30 g}  # assumed: 40T XL pulley, pulled toward the transmission shaft
+      - {stage: stage2, side: driven, at: 18 mm, toward: 180 deg, mass: 30 g}  # assumed: 40T HTD 5M pulley, pulled toward the transmission shaft
     output_at: 0 mm             # assumed: the joint flange at the left end takes the output torque
 
 # Printed-part checks (paper, "Base design" and "Thigh Design"), inputs as printed.
