@@ -118,6 +118,7 @@ struct Accumulator {
       b.ever_passed = b.ever_passed || ok;
       b.margin_min = std::min(b.margin_min, m);
       b.margin_max = std::max(b.margin_max, m);
+      b.ever_valid = b.ever_valid || ch.verdict != Verdict::invalid;
       ++b.seen;
     }
     if (c.passes()) {

@@ -103,6 +103,7 @@ struct CheckBest {
   /// mean no variable of the space moves the check.
   double margin_min = INFINITY, margin_max = -INFINITY;
   unsigned long long seen = 0;      ///< candidates that produced this check
+  bool ever_valid = false;          ///< some candidate's verdict was not invalid
   /// The baseline check's inputs and limit that the design states (reports/input_sources.hpp),
   /// as "P = 8 W (assumed, transmission.input_power (line 261))": what a check the space cannot
   /// move rests on.

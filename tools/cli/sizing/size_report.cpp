@@ -28,8 +28,11 @@ std::string short_by(double margin) {
 
 // For a check no candidate moves: that the space cannot change it, and what it rests on.
 std::string unmoved_text(const CheckBest& b) {
-  std::string t = "no variable in this space moves it (the same margin in all " + std::to_string(b.seen) +
-                  " candidates): it changes only with ";
+  std::string t = !b.ever_valid ? "invalid in all " + std::to_string(b.seen) +
+                                      " candidates (an input outside the method's validity): no variable in this "
+                                      "space makes it valid; that needs "
+                                : "no variable in this space moves it (the same margin in all " +
+                                      std::to_string(b.seen) + " candidates): it changes only with ";
   if (b.stated_inputs.empty()) return t + "a computed input outside the space (its card's equation and earlier stages)";
   for (std::size_t i = 0; i < b.stated_inputs.size(); ++i) t += (i ? ", " : "") + b.stated_inputs[i];
   return t + ", or a computed input outside the space";
@@ -142,6 +145,7 @@ nlohmann::json to_json(const SearchResult& r, const std::string& sized_path) {
                                 {"best_candidate", c.choice.empty() ? nlohmann::json(nullptr) : values_json(r, c)},
                                 {"action", b->action},
                                 {"moved_by_space", b->moved()},
+                                {"valid_in_space", b->ever_valid},
                                 {"stated_inputs", b->stated_inputs}});
   }
   j["confirmations"] = nlohmann::json::array();
@@ -198,10 +202,11 @@ std::string summary_text(const SearchResult& r, const std::string& sized_path) {
           << " vs " << reports::format_number(b->limit, 4) << (b->unit.empty() ? "" : " " + b->unit) << ") at "
           << r.describe(c) << "\n";
         if (!b->action.empty()) o << "    what would make it possible: " << b->action << "\n";
-        if (!b->moved()) o << "    " << unmoved_text(*b) << "\n";
+        if (!b->moved() || !b->ever_valid) o << "    " << unmoved_text(*b) << "\n";
       }
     }
-    const auto unmoved = std::count_if(un.begin(), un.end(), [](const CheckBest* b) { return !b->moved(); });
+    const auto unmoved =
+        std::count_if(un.begin(), un.end(), [](const CheckBest* b) { return !b->moved() || !b->ever_valid; });
     if (unmoved > 0)
       o << unmoved << " of these " << un.size()
         << " checks do not move in this space: a wider --vary of the same variables cannot pass them; they need "
@@ -306,7 +311,8 @@ std::string report_markdown(const SearchResult& r, const std::string& sized_path
           << reports::format_number(b->best_value, 4) << " " << escape_markdown(b->unit) << " | "
           << reports::format_number(b->limit, 4) << " " << escape_markdown(b->unit) << " | "
           << escape_markdown(r.describe(c)) << " | " << escape_markdown(b->action)
-          << (b->moved() ? "" : (b->action.empty() ? "" : "; ") + escape_markdown(unmoved_text(*b))) << " |\n";
+          << (b->moved() && b->ever_valid ? "" : (b->action.empty() ? "" : "; ") + escape_markdown(unmoved_text(*b)))
+          << " |\n";
       }
     }
     if (!r.misses.empty()) {
