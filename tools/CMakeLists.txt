@@ -27,6 +27,9 @@ target_include_directories(blue_cli PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(blue_cli PUBLIC blue::reports blue::analysis blue::topopt blue::meshes CLI11::CLI11 nlohmann_json::nlohmann_json fmt::fmt)
 target_compile_definitions(blue_cli PRIVATE BLUE_VERSION="${PROJECT_VERSION}")
 blue_warnings(blue_cli)
+if(TARGET blue_topopt_petsc)  # --solver petsc (topopt/petsc), when PETSc is found
+  target_link_libraries(blue_cli PUBLIC blue::topopt_petsc)
+endif()
 
 add_executable(blue main.cpp)
 target_link_libraries(blue PRIVATE blue_cli)

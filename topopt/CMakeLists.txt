@@ -18,7 +18,8 @@ add_library(blue_topopt
   problems/cantilever.cpp
   problems/shin.cpp
   output/density_image.cpp
-  output/history_writer.cpp)
+  output/history_writer.cpp
+  petsc/memory_estimate.cpp)
 add_library(blue::topopt ALIAS blue_topopt)
 target_include_directories(blue_topopt PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(blue_topopt PUBLIC blue::analysis Eigen3::Eigen nlohmann_json::nlohmann_json
@@ -48,3 +49,5 @@ if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/solver/mgcg.cmake)
 endif()
 target_compile_features(blue_topopt PUBLIC cxx_std_17)
 blue_warnings(blue_topopt)
+# The optional PETSc + MPI backend (blue::topopt_petsc) when PETSc is installed.
+include(${CMAKE_CURRENT_SOURCE_DIR}/petsc/petsc.cmake)

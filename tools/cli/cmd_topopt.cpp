@@ -25,6 +25,9 @@
 #include "topopt/problems/shin.hpp"
 #include "topopt/simp.hpp"
 #include "topopt/symmetry.hpp"
+#ifdef BLUE_HAVE_PETSC
+#include "topopt/petsc/simp_petsc.hpp"
+#endif
 
 namespace blue::cli {
 namespace {
@@ -160,7 +163,18 @@ void run_topopt(const TopoptArgs& a, Cli& cli) {
   if (a.solver == "auto") o.solver.kind = SolverKind::automatic;
   else if (a.solver == "direct") o.solver.kind = SolverKind::direct;
   else if (a.solver == "mgcg") o.solver.kind = SolverKind::mgcg;
-  else throw InputError("--solver = " + a.solver + ": must be one of auto, direct, mgcg");
+  else if (a.solver == "petsc") {
+#ifndef BLUE_HAVE_PETSC
+    throw InputError("--solver petsc: this blue was built without PETSc. Install PETSc and Open MPI (Debian: "
+                     "apt-get install petsc-dev, or tools/install-deps.sh), re-run cmake (it finds PETSc with "
+                     "pkg-config) and rebuild; then run e.g. mpirun -n 2 blue topopt 3d --solver petsc");
+#endif
+    if (!a.three_d) throw InputError("--solver petsc: runs 3D grids only (blue topopt 3d); use direct or mgcg in 2D");
+    o.solver.kind = SolverKind::mgcg;  // what rank 0's single-machine stress analysis of the result uses
+  } else {
+    throw InputError("--solver = " + a.solver + ": must be one of auto, direct, mgcg, petsc");
+  }
+  const bool use_petsc = a.solver == "petsc";
   if (shin) {  // the design's values unless the flag was given
     if (!a.o_volfrac->count()) o.volfrac = shin->volume_fraction;
     if (!a.o_penal->count()) o.penal = shin->penal;
@@ -198,29 +212,52 @@ void run_topopt(const TopoptArgs& a, Cli& cli) {
   require(std::isfinite(a.stress_q) && a.stress_q > 0 && a.stress_q <= o.penal, "--stress-exponent", a.stress_q, "",
           "must be in (0, p] (p = --penal)");
 
+  // --solver petsc: every MPI rank runs this command; rank 0 alone prints and writes.
+  int rank = 0;
+#ifdef BLUE_HAVE_PETSC
+  if (use_petsc) rank = petsc_rank();
+#endif
+  const bool quiet = a.quiet || rank != 0;
   const Grid& fg = full_problem.grid;
-  progress(a.quiet, fmt::format("blue topopt {}: {} on {} x {}{} elements ({:.4g} mm), volfrac {}, penal {}, rmin {:.4g}, "
+  progress(quiet, fmt::format("blue topopt {}: {} on {} x {}{} elements ({:.4g} mm), volfrac {}, penal {}, rmin {:.4g}, "
                                 "filter {}, optimizer {}",
                                 a.three_d ? "3d" : "2d", problem.name, fg.nelx, fg.nely,
                                 fg.is3d() ? fmt::format(" x {}", fg.nelz) : std::string(),
                                 fg.h * 1e3, o.volfrac, o.penal, o.rmin, to_string(o.filter),
                                 to_string(o.optimizer)));
   if (!sym_axes.empty())
-    progress(a.quiet, fmt::format("symmetry {}: solving 1/{:g} of the part, {} x {}{} elements; compliance and volume "
+    progress(quiet, fmt::format("symmetry {}: solving 1/{:g} of the part, {} x {}{} elements; compliance and volume "
                                   "below are the full part's",
                                   sym_text, sym_factor, problem.grid.nelx, problem.grid.nely,
                                   problem.grid.is3d() ? fmt::format(" x {}", problem.grid.nelz) : std::string()));
-  const bool quiet = a.quiet;
-  const SimpResult r = unfold_result(run_simp(problem, o, [quiet, sym_factor](IterationRecord it) {
+  const IterationCallback on_iteration = [quiet, sym_factor](IterationRecord it) {
     if (quiet) return;
     it.compliance *= sym_factor;  // the full part's
     std::string extra = std::isfinite(it.beta) ? fmt::format(" beta:{:5.1f}", it.beta) : std::string();
     if (it.linear_iterations > 0) extra += fmt::format(" cg:{:4d}", it.linear_iterations);
     progress(false, fmt::format(" It.:{:5d} Obj.:{:11.4f} Vol.:{:7.3f} ch.:{:7.3f}{} ({:.3f} s)", it.iteration,
                                 it.compliance, it.volume_fraction, it.change, extra, it.seconds));
-  }));
+  };
+  nlohmann::json distributed;  // --solver petsc: ranks, levels, per-rank memory estimate
+  SimpResult solved;
+#ifdef BLUE_HAVE_PETSC
+  if (use_petsc) {
+    PetscSimpRun pr = run_simp_petsc(problem, o, on_iteration);
+    if (pr.rank != 0) {  // rank 0 writes the outputs
+      cli.exit_code = 0;
+      return;
+    }
+    distributed["ranks"] = pr.ranks;
+    distributed["multigrid_levels"] = pr.levels;
+    distributed["memory_estimate_per_rank_bytes"] = pr.memory_estimate_per_rank_bytes;
+    solved = std::move(pr.result);
+  }
+#endif
+  if (!use_petsc) solved = run_simp(problem, o, on_iteration);
+  const SimpResult r = unfold_result(solved);
 
   nlohmann::json j = to_json(r);  // r is the full part's (unfold_result)
+  if (!distributed.is_null()) j["petsc"] = distributed;
   j["min_member_mm"] = mm_len * 1e3;
   j["build_direction"] = o.build_direction.empty() ? nlohmann::json(nullptr) : nlohmann::json(o.build_direction);
   for (const std::string& n : print_notes) j["notes"].push_back(n);
@@ -271,7 +308,7 @@ void run_topopt(const TopoptArgs& a, Cli& cli) {
     j["stl_threshold"] = a.stl_threshold;
     j["stl_volume_vs_solid"] = r.solid_volume > 0 ? iso.volume / r.solid_volume : 0.0;
     outputs.push_back(a.stl);
-    progress(a.quiet, fmt::format("STL {}: {} triangles, closed {}, enclosed volume {:.6g} mm^3 vs optimizer's solid "
+    progress(quiet, fmt::format("STL {}: {} triangles, closed {}, enclosed volume {:.6g} mm^3 vs optimizer's solid "
                                   "volume {:.6g} mm^3 ({:+.2f} %)",
                                   a.stl, iso.triangles, iso.closed ? "yes" : "NO", iso.volume * 1e9,
                                   r.solid_volume * 1e9, 100 * (iso.volume / r.solid_volume - 1)));
@@ -313,7 +350,7 @@ void add_common(CLI::App* c, TopoptArgs& a) {
   c->add_option("--tolx", a.tolx, "stop when max|x_new - x| <= tolx")->capture_default_str();
   c->add_option("--move", a.move, "OC move limit")->capture_default_str();
   c->add_option("--beta-max", a.beta_max, "heaviside: final projection sharpness")->capture_default_str();
-  c->add_option("--solver", a.solver, "auto | direct | mgcg (mgcg: 3D multigrid CG)")->capture_default_str();
+  c->add_option("--solver", a.solver, "auto | direct | mgcg | petsc (mgcg: multigrid CG; petsc: 3D, PETSc + MPI, run under mpirun -n K)")->capture_default_str();
   c->add_option("--out", a.out, "folder for density.png, density.csv, history.csv/.json, result.json");
   c->add_option("--symmetry", a.symmetry,
                 "symmetry plane: x, y (or z in 3d) = the domain's MID-plane normal to that axis; repeat or "
@@ -382,6 +419,9 @@ void register_topopt(CLI::App& app, Cli& cli) {
       "maxloop 200. --solver auto uses the direct solver on small grids and multigrid CG on large.\n"
       "The JSON adds elements, solver, linear_iterations and, with --stl, stl_triangles,\n"
       "stl_volume_mm3 and stl_closed.\n"
+      "--solver petsc (when built with PETSc): the same optimization distributed over MPI ranks\n"
+      "(density/sensitivity filter, OC); run as mpirun -n 2 blue topopt 3d --problem shin --solver petsc\n"
+      "--stl shin.stl. Rank 0 writes the outputs; the JSON adds petsc: {ranks, multigrid_levels, ...}.\n"
       "--symmetry x|y|z (repeatable or x,z): the plane is the MID-plane of the full domain along that\n"
       "axis (z = nelz h / 2); the lower half 0 <= z <= nelz h / 2 is solved with a roller (uz = 0) on\n"
       "the plane, forces on plane nodes halved. Give the FULL problem's sizes (--nelz even). Reported\n"
