@@ -13,3 +13,4 @@ blue_add_test(NAME test_topopt_symmetry
   SOURCES test_symmetry.cpp
   LIBS blue_cli)
 add_subdirectory(mgcg)  # multigrid-CG solver tests (H7): test_topopt_mgcg
+add_subdirectory(petsc)  # PETSc/MPI backend tests: test_topopt_petsc under mpiexec (when PETSc is found)

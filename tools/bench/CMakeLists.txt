@@ -44,3 +44,10 @@ blue_warnings(bench_check)
 add_executable(bench_size size/bench_size.cpp)
 target_link_libraries(bench_size PRIVATE blue_cli)
 blue_warnings(bench_size)
+# PETSc backend benchmark (bench_petsc NELX NELY NELZ [--iters N] [--runs R] [--mgcg], under
+# mpirun -n K) when PETSc is found; compare_peer.sh runs it next to TopOpt_in_PETSc.
+if(TARGET blue_topopt_petsc)
+  add_executable(bench_petsc petsc/bench_petsc.cpp)
+  target_link_libraries(bench_petsc PRIVATE blue::topopt_petsc)
+  blue_warnings(bench_petsc)
+endif()

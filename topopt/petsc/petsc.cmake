@@ -19,8 +19,9 @@ if(BLUE_WITH_PETSC AND BLUE_PETSC_FOUND AND MPI_CXX_FOUND)
   add_library(blue::topopt_petsc ALIAS blue_topopt_petsc)
   # PETSc's and MPI's headers as system headers (their warnings are not ours).
   get_target_property(_blue_petsc_inc PkgConfig::BLUE_PETSC INTERFACE_INCLUDE_DIRECTORIES)
-  target_include_directories(blue_topopt_petsc SYSTEM PRIVATE ${_blue_petsc_inc} ${MPI_CXX_INCLUDE_DIRS})
-  target_link_libraries(blue_topopt_petsc PUBLIC blue::topopt PRIVATE PkgConfig::BLUE_PETSC MPI::MPI_CXX)
+  # MPI is public (plain paths, usable in any directory: the benchmark calls MPI itself).
+  target_include_directories(blue_topopt_petsc SYSTEM PRIVATE ${_blue_petsc_inc} PUBLIC ${MPI_CXX_INCLUDE_DIRS})
+  target_link_libraries(blue_topopt_petsc PUBLIC blue::topopt ${MPI_CXX_LIBRARIES} PRIVATE PkgConfig::BLUE_PETSC)
   target_compile_definitions(blue_topopt_petsc INTERFACE BLUE_HAVE_PETSC=1)
   target_compile_features(blue_topopt_petsc PUBLIC cxx_std_17)
   blue_warnings(blue_topopt_petsc)

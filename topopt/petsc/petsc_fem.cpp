@@ -1,5 +1,7 @@
 // The distributed grid and the CG + PCMG elasticity solver of the PETSc backend
 // (topopt/petsc/simp_petsc.hpp, which documents the method).
+#include <Eigen/Eigenvalues>
+
 #include <algorithm>
 #include <cmath>
 #include <string>
@@ -81,7 +83,7 @@ constexpr PetscInt kCoarsestDofs = 3000;  // stop coarsening at or below this ma
 
 }  // namespace
 
-ElasticitySolver::ElasticitySolver(const DistributedGrid& d, const Eigen::MatrixXd& KE, const std::vector<char>& fixed,
+ElasticitySolver::ElasticitySolver(const DistributedGrid& d, const Eigen::Matrix<double, 24, 24>& KE, const std::vector<char>& fixed,
                                    double diagonal, const LinearSolverOptions& options)
     : d_(d), KE_(KE), diagonal_(diagonal), opt_(options) {
   const Grid& g = d.grid;
@@ -162,11 +164,25 @@ ElasticitySolver::ElasticitySolver(const DistributedGrid& d, const Eigen::Matrix
     BLUE_PETSC(PCMGSetCycleType(pc, PC_MG_CYCLE_V));
     BLUE_PETSC(PCMGSetGalerkin(pc, PC_MG_GALERKIN_BOTH));
     for (int l = 1; l < levels_; ++l) BLUE_PETSC(PCMGSetInterpolation(pc, l, interp_[static_cast<std::size_t>(l - 1)]));
+    // Fine level: lambda_max(D^-1 K) <= mu = lambda_max(diag(KE)^-1 KE) for any moduli (K is a
+    // sum of E_e KE over elements; a supported dof's row is d times the identity, eigenvalue 1),
+    // so no estimate is needed there (mgcg_hex8's element bound, for point Jacobi).
+    const Eigen::Matrix<double, 24, 1> dinv = KE_.diagonal().cwiseSqrt().cwiseInverse();
+    const Eigen::Matrix<double, 24, 24> S = dinv.asDiagonal() * KE_ * dinv.asDiagonal();
+    const double mu = std::max(1.0, Eigen::SelfAdjointEigenSolver<Eigen::Matrix<double, 24, 24>>(S).eigenvalues().maxCoeff());
     for (int l = 1; l < levels_; ++l) {
       KSP s = nullptr;
       PC sp = nullptr;
       BLUE_PETSC(PCMGGetSmoother(pc, l, &s));
       BLUE_PETSC(KSPSetType(s, KSPCHEBYSHEV));
+      if (l == levels_ - 1) {
+        BLUE_PETSC(KSPChebyshevEstEigSet(s, 0.0, 0.0, 0.0, 0.0));  // no estimate
+        BLUE_PETSC(KSPChebyshevSetEigenvalues(s, mu, 0.1 * mu));
+        BLUE_PETSC(KSPSetTolerances(s, PETSC_DEFAULT, PETSC_DEFAULT, PETSC_DEFAULT, degree));
+        BLUE_PETSC(KSPGetPC(s, &sp));
+        BLUE_PETSC(PCSetType(sp, PCJACOBI));
+        continue;
+      }
       // Interval [0.1, 1.1] x lambda_max(D^-1 A), lambda_max from a 10-step CG (Lanczos) estimate
       // (mgcg_hex8's rule on coarse levels); GMRES estimates from a noisy vector came out low
       // enough to make the V-cycle indefinite on SIMP's contrasts.

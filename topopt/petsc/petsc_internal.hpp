@@ -65,7 +65,7 @@ class ElasticitySolver {
  public:
   /// `fixed`: Problem's fixed_dofs() of the whole grid (blue's dof numbering); `KE` the 24 x 24
   /// unit-modulus element stiffness; `diagonal` the value put on supported dofs' diagonal.
-  ElasticitySolver(const DistributedGrid& d, const Eigen::MatrixXd& KE, const std::vector<char>& fixed,
+  ElasticitySolver(const DistributedGrid& d, const Eigen::Matrix<double, 24, 24>& KE, const std::vector<char>& fixed,
                    double diagonal, const LinearSolverOptions& options);
   ~ElasticitySolver();
   ElasticitySolver(const ElasticitySolver&) = delete;

@@ -151,7 +151,7 @@ PetscSimpRun run_simp_petsc(const Problem& problem, const SimpOptions& options, 
   const double E0 = problem.material.youngs_modulus;
   const double Emin = problem.material.emin_ratio * E0;
   const double penal = options.penal;
-  const Eigen::MatrixXd KE = unit_element_stiffness(g, problem.material.poisson_ratio, problem.material.thickness);
+  const Eigen::Matrix<double, 24, 24> KE(unit_element_stiffness(g, problem.material.poisson_ratio, problem.material.thickness));
   const int reach = std::max(0, static_cast<int>(std::ceil(options.rmin)) - 1);
   petsc::DistributedGrid d(g, reach);
   petsc::DistributedFilter filter(d, options.rmin);
