@@ -4,11 +4,15 @@
 #   BLUE_WITH_BROWSER=1 tools/...    also Chromium, for the report's browser test
 #   BLUE_WITH_FUZZ=1 tools/...       also clang and its sanitizer/libFuzzer runtimes (tools/fuzz)
 #   BLUE_WITH_PEERS=1 tools/...      also Orocos KDL, the peer of tools/bench/dynamics/bench_kdl
+#   BLUE_WITHOUT_PETSC=1 tools/...   without PETSc + Open MPI (~115 packages; blue topopt 3d
+#                                    --solver petsc and its tests are then not built)
 set -euo pipefail
 packages=(build-essential cmake ninja-build pkg-config
           libeigen3-dev libcgal-dev libnlopt-dev libnlopt-cxx-dev libassimp-dev catch2
           libyaml-cpp-dev libcli11-dev nlohmann-json3-dev libfmt-dev libboost-dev libgmp-dev libmpfr-dev
           libsuitesparse-dev libopenblas-dev libminizip-dev libzip-dev zlib1g-dev libpng-dev libmujoco-dev)
+# The optional PETSc/MPI backend of blue topopt 3d (topopt/petsc) and mpiexec for its tests.
+if [ "${BLUE_WITHOUT_PETSC:-0}" != 1 ]; then packages+=(petsc-dev libopenmpi-dev openmpi-bin); fi
 if [ "${BLUE_WITH_BROWSER:-0}" = 1 ]; then packages+=(chromium fonts-dejavu-core); fi
 if [ "${BLUE_WITH_FUZZ:-0}" = 1 ]; then packages+=(clang libclang-rt-14-dev); fi
 if [ "${BLUE_WITH_PEERS:-0}" = 1 ]; then packages+=(liborocos-kdl-dev); fi

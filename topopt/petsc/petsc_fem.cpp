@@ -18,6 +18,20 @@ void check(PetscErrorCode code, const char* what) {
   throw ComputationError(std::string("PETSc: ") + what + " failed: " + (text ? text : "error " + std::to_string(code)));
 }
 
+const Events& events() {
+  static const Events e = [] {
+    Events v;
+    PetscClassId id = 0;
+    PetscClassIdRegister("blue topopt", &id);
+    PetscLogEventRegister("BlueAssembleK", id, &v.assemble);
+    PetscLogEventRegister("BlueEnergies", id, &v.energies);
+    PetscLogEventRegister("BlueFilter", id, &v.filter);
+    PetscLogEventRegister("BlueOC", id, &v.oc);
+    return v;
+  }();
+  return e;
+}
+
 DistributedGrid::DistributedGrid(const Grid& g, int reach) : grid(g), filter_reach(std::max(1, reach)) {
   const MPI_Comm comm = PETSC_COMM_WORLD;
   BLUE_PETSC(DMDACreate3d(comm, DM_BOUNDARY_NONE, DM_BOUNDARY_NONE, DM_BOUNDARY_NONE, DMDA_STENCIL_BOX, g.nelx,
@@ -104,6 +118,8 @@ ElasticitySolver::ElasticitySolver(const DistributedGrid& d, const Eigen::Matrix
       }
   BLUE_PETSC(DMCreateMatrix(d.nodes, &K_));
   BLUE_PETSC(MatSetOption(K_, MAT_SYMMETRIC, PETSC_TRUE));
+  BLUE_PETSC(MatSetOption(K_, MAT_NO_OFF_PROC_ENTRIES, PETSC_TRUE));  // rows are set by their owners
+  BLUE_PETSC(DMCreateLocalVector(d.elements, &E_local_));
 
   // Coarse grids: halve every axis whose element count is even and >= 4 (nested DMDAs).
   PetscInt m = 0, n = 0, p = 0;
@@ -213,26 +229,67 @@ ElasticitySolver::ElasticitySolver(const DistributedGrid& d, const Eigen::Matrix
 ElasticitySolver::~ElasticitySolver() {
   KSPDestroy(&ksp_);
   MatDestroy(&K_);
+  VecDestroy(&E_local_);
   for (Mat& P : interp_) MatDestroy(&P);
   for (DM& c : coarse_) DMDestroy(&c);
 }
 
-void ElasticitySolver::assemble(const double* E) {
-  BLUE_PETSC(MatZeroEntries(K_));
-  Eigen::Matrix<double, 24, 24> ke;
-  std::int64_t e = 0;
-  for (PetscInt k = d_.e0[2]; k < d_.e0[2] + d_.em[2]; ++k)
-    for (PetscInt j = d_.e0[1]; j < d_.e0[1] + d_.em[1]; ++j)
-      for (PetscInt i = d_.e0[0]; i < d_.e0[0] + d_.em[0]; ++i, ++e) {
-        std::array<PetscInt, 24> q = element_local_dofs(d_, i, j, k);
-        for (PetscInt& v : q)
-          if (fixed_ghosted_[static_cast<std::size_t>(v)]) v = -1;  // supported: row and column dropped
-        ke = E[e] * KE_;  // symmetric: row-major = column-major
-        BLUE_PETSC(MatSetValuesLocal(K_, 24, q.data(), 24, q.data(), ke.data(), ADD_VALUES));
+void ElasticitySolver::assemble(Vec E) {
+  PetscLogEventBegin(events().assemble, 0, 0, 0, 0);
+  BLUE_PETSC(DMGlobalToLocalBegin(d_.elements, E, INSERT_VALUES, E_local_));
+  BLUE_PETSC(DMGlobalToLocalEnd(d_.elements, E, INSERT_VALUES, E_local_));
+  const PetscScalar* Ev = nullptr;
+  BLUE_PETSC(VecGetArrayRead(E_local_, &Ev));
+  static constexpr int di[8] = {0, 1, 1, 0, 0, 1, 1, 0};
+  static constexpr int dj[8] = {0, 0, 1, 1, 0, 0, 1, 1};
+  static constexpr int dk[8] = {0, 0, 0, 0, 1, 1, 1, 1};
+  const Grid& g = d_.grid;
+  double vals[3 * 81];
+  PetscInt rows[3], cols[81];
+  // Row block of node (i, j, k): its 3 rows against the 27 nodes around it (slot s = 9 (dz+1) +
+  // 3 (dy+1) + (dx+1)), summed over the up to 8 elements that share the node.
+  for (PetscInt k = d_.n0[2]; k < d_.n0[2] + d_.nm[2]; ++k)
+    for (PetscInt j = d_.n0[1]; j < d_.n0[1] + d_.nm[1]; ++j)
+      for (PetscInt i = d_.n0[0]; i < d_.n0[0] + d_.nm[0]; ++i) {
+        std::fill(vals, vals + 3 * 81, 0.0);
+        for (int s = 0; s < 27; ++s) {
+          const PetscInt ni = i + s % 3 - 1, nj = j + (s / 3) % 3 - 1, nk = k + s / 9 - 1;
+          const bool inside = ni >= 0 && ni <= g.nelx && nj >= 0 && nj <= g.nely && nk >= 0 && nk <= g.nelz;
+          const std::int64_t q = inside ? d_.ghosted_node(ni, nj, nk) : -1;
+          for (int c = 0; c < 3; ++c)
+            cols[3 * s + c] = inside && !fixed_ghosted_[static_cast<std::size_t>(3 * q + c)] ? static_cast<PetscInt>(3 * q + c) : -1;
+        }
+        const std::int64_t me = d_.ghosted_node(i, j, k);
+        bool row_free[3];
+        for (int r = 0; r < 3; ++r) {
+          row_free[r] = !fixed_ghosted_[static_cast<std::size_t>(3 * me + r)];
+          rows[r] = static_cast<PetscInt>(3 * me + r);
+        }
+        for (int l = 0; l < 8; ++l) {  // the node is local node l of element (i, j, k) - offset(l)
+          const PetscInt ei = i - di[l], ej = j - dj[l], ek = k - dk[l];
+          if (ei < 0 || ej < 0 || ek < 0 || ei >= g.nelx || ej >= g.nely || ek >= g.nelz) continue;
+          const double Ee = Ev[((static_cast<std::int64_t>(ek - d_.eg0[2]) * d_.egm[1]) + (ej - d_.eg0[1])) * d_.egm[0] +
+                               (ei - d_.eg0[0])];
+          for (int m = 0; m < 8; ++m) {
+            const int s = 9 * (dk[m] - dk[l] + 1) + 3 * (dj[m] - dj[l] + 1) + (di[m] - di[l] + 1);
+            for (int r = 0; r < 3; ++r)
+              for (int c = 0; c < 3; ++c) vals[r * 81 + 3 * s + c] += Ee * KE_(3 * l + r, 3 * m + c);
+          }
+        }
+        // Supported dofs: the row is d on the diagonal (its column entries are dropped via cols).
+        for (int r = 0; r < 3; ++r) {
+          if (row_free[r]) continue;
+          std::fill(vals + r * 81, vals + (r + 1) * 81, 0.0);
+          PetscInt one_col = rows[r];
+          BLUE_PETSC(MatSetValuesLocal(K_, 1, &rows[r], 1, &one_col, &diagonal_, INSERT_VALUES));
+        }
+        for (int r = 0; r < 3; ++r)
+          if (row_free[r]) BLUE_PETSC(MatSetValuesLocal(K_, 1, &rows[r], 81, cols, vals + r * 81, INSERT_VALUES));
       }
-  for (PetscInt q : owned_fixed_local_) BLUE_PETSC(MatSetValuesLocal(K_, 1, &q, 1, &q, &diagonal_, ADD_VALUES));
+  BLUE_PETSC(VecRestoreArrayRead(E_local_, &Ev));
   BLUE_PETSC(MatAssemblyBegin(K_, MAT_FINAL_ASSEMBLY));
   BLUE_PETSC(MatAssemblyEnd(K_, MAT_FINAL_ASSEMBLY));
+  PetscLogEventEnd(events().assemble, 0, 0, 0, 0);
   BLUE_PETSC(KSPSetOperators(ksp_, K_, K_));
 }
 

@@ -41,6 +41,7 @@ DistributedFilter::~DistributedFilter() {
 }
 
 void DistributedFilter::multiply(Vec x, Vec out) {
+  PetscLogEventBegin(events().filter, 0, 0, 0, 0);
   BLUE_PETSC(DMGlobalToLocalBegin(d_.elements, x, INSERT_VALUES, local_));
   BLUE_PETSC(DMGlobalToLocalEnd(d_.elements, x, INSERT_VALUES, local_));
   const PetscScalar* xl = nullptr;
@@ -72,6 +73,7 @@ void DistributedFilter::multiply(Vec x, Vec out) {
       }
   BLUE_PETSC(VecRestoreArray(out, &o));
   BLUE_PETSC(VecRestoreArrayRead(local_, &xl));
+  PetscLogEventEnd(events().filter, 0, 0, 0, 0);
 }
 
 void DistributedFilter::apply(Vec x, Vec out) {

@@ -17,6 +17,13 @@
 
 namespace blue::topopt::petsc {
 
+/// PETSc log events of the backend's own stages (shown by -log_view): element assembly of K,
+/// element energies and sensitivities, filter products, OC update. Registered once.
+struct Events {
+  PetscLogEvent assemble = 0, energies = 0, filter = 0, oc = 0;
+};
+const Events& events();
+
 /// Throws ComputationError naming the call if `code` is a PETSc error.
 void check(PetscErrorCode code, const char* what);
 #define BLUE_PETSC(call) ::blue::topopt::petsc::check((call), #call)
@@ -71,8 +78,10 @@ class ElasticitySolver {
   ElasticitySolver(const ElasticitySolver&) = delete;
   ElasticitySolver& operator=(const ElasticitySolver&) = delete;
 
-  /// Assembles K for the owned elements' moduli `E_local` (local element order) [Pa].
-  void assemble(const double* E_local);
+  /// Assembles K for the element moduli `E` (a global vector of d.elements) [Pa]: row by row,
+  /// each rank its own nodes' rows (the adjacent elements' moduli from the ghost layer), so
+  /// no entry goes to another rank.
+  void assemble(Vec E);
   /// Solves K u = f (u: warm start in, solution out). Returns CG iterations; sets `residual`
   /// to the last ||f - K u|| / ||f|| and `converged`.
   int solve(Vec f, Vec u, double& residual, bool& converged);
@@ -90,6 +99,7 @@ class ElasticitySolver {
   double diagonal_ = 1.0;
   LinearSolverOptions opt_;
   Mat K_ = nullptr;
+  Vec E_local_ = nullptr;  // ghosted element moduli
   KSP ksp_ = nullptr;
   std::vector<DM> coarse_;  // coarse node DMDAs (coarsest first)
   std::vector<Mat> interp_;

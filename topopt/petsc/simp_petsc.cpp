@@ -252,14 +252,16 @@ PetscSimpRun run_simp_petsc(const Problem& problem, const SimpOptions& options, 
   };
   int last_lin = 0;
   std::vector<std::string> notes;
-  std::vector<double> E(static_cast<std::size_t>(nloc)), ce(static_cast<std::size_t>(nloc));
+  Vec Evec = nullptr;
+  BLUE_PETSC(DMCreateGlobalVector(d.elements, &Evec));
+  owner.all.push_back(&Evec);
   // FE analysis, compliance and dc/dxPhys (run_simp's analyse).
   auto analyse = [&]() {
     {
-      Array xp(xPhys);
-      for (std::int64_t e = 0; e < nloc; ++e) E[static_cast<std::size_t>(e)] = Emin + std::pow(xp[e], penal) * (E0 - Emin);
+      Array xp(xPhys), E(Evec);
+      for (std::int64_t e = 0; e < nloc; ++e) E[e] = Emin + std::pow(xp[e], penal) * (E0 - Emin);
     }
-    solver->assemble(E.data());
+    solver->assemble(Evec);
     last_lin = 0;
     BLUE_PETSC(VecSet(dc, 0.0));
     double c_local = 0.0;
@@ -272,9 +274,10 @@ PetscSimpRun run_simp_petsc(const Problem& problem, const SimpOptions& options, 
                         std::to_string(res) + ")");
       BLUE_PETSC(DMGlobalToLocalBegin(d.nodes, U[static_cast<std::size_t>(l)], INSERT_VALUES, Ul));
       BLUE_PETSC(DMGlobalToLocalEnd(d.nodes, U[static_cast<std::size_t>(l)], INSERT_VALUES, Ul));
+      PetscLogEventBegin(petsc::events().energies, 0, 0, 0, 0);
       const PetscScalar* u = nullptr;
       BLUE_PETSC(VecGetArrayRead(Ul, &u));
-      Array xp(xPhys), g_dc(dc);
+      Array xp(xPhys), g_dc(dc), E(Evec);
       const double w = weights[static_cast<std::size_t>(l)];
       std::int64_t e = 0;
       Eigen::Matrix<double, 24, 1> ue;
@@ -284,11 +287,11 @@ PetscSimpRun run_simp_petsc(const Problem& problem, const SimpOptions& options, 
             const std::array<PetscInt, 24> q = petsc::element_local_dofs(d, i, j, k);
             for (int a = 0; a < 24; ++a) ue[a] = u[q[static_cast<std::size_t>(a)]];
             const double c_e = ue.dot(KE * ue);
-            ce[static_cast<std::size_t>(e)] = c_e;
-            c_local += w * E[static_cast<std::size_t>(e)] * c_e;
+            c_local += w * E[e] * c_e;
             g_dc[e] -= w * penal * (E0 - Emin) * std::pow(xp[e], penal - 1) * c_e;
           }
       BLUE_PETSC(VecRestoreArrayRead(Ul, &u));
+      PetscLogEventEnd(petsc::events().energies, 0, 0, 0, 0);
     }
     return ensure_finite(allreduce(c_local, MPI_SUM), "topology optimization", "compliance");
   };
@@ -318,6 +321,7 @@ PetscSimpRun run_simp_petsc(const Problem& problem, const SimpOptions& options, 
   std::vector<double> sB(static_cast<std::size_t>(nloc)), lo(static_cast<std::size_t>(nloc)), hi(static_cast<std::size_t>(nloc));
   const double vol_target = options.volfrac * nel;
   auto oc = [&]() {
+    PetscLogEventBegin(petsc::events().oc, 0, 0, 0, 0);
     Array ax(x), adc(dc), adv(dv), anew(xnew);
     for (std::int64_t e = 0; e < nloc; ++e) {
       const std::size_t s = static_cast<std::size_t>(e);
@@ -347,6 +351,7 @@ PetscSimpRun run_simp_petsc(const Problem& problem, const SimpOptions& options, 
       anew[e] = std::max(lo[s], std::min(hi[s], ax[e] * (sB[s] * inv)));
       change = std::max(change, std::abs(anew[e] - ax[e]));
     }
+    PetscLogEventEnd(petsc::events().oc, 0, 0, 0, 0);
     return allreduce(change, MPI_MAX);
   };
   auto mean_xphys = [&]() {
