@@ -6,7 +6,7 @@ blue_add_test(NAME test_topopt
   LIBS blue::topopt)
 # The `blue topopt` command, in-process (needs the whole blue_cli).
 blue_add_test(NAME test_topopt_cli
-  SOURCES cli.test.cpp cli_stress.test.cpp
+  SOURCES cli.test.cpp cli_stress.test.cpp cli_petsc.test.cpp
   LIBS blue_cli)
 # Symmetry planes (H9): half problems against full runs, and the CLI's --symmetry with --stl.
 blue_add_test(NAME test_topopt_symmetry

@@ -19,7 +19,10 @@ std::uint64_t estimate_petsc_memory_per_rank_bytes(const Grid& g, int ranks, int
   // Replicated setup arrays of the whole grid (peak at setup, freed before the loop).
   const double setup = 3.0 * nodes * (1.0 + 8.0 * cases) + nel;
   bytes += setup;
-  bytes += 60.0 * 1024 * 1024;  // PETSc + MPI baseline
+  // More than one rank: Galerkin's parallel PtAP converts the interpolation to MPIAIJ and holds
+  // symbolic work space at set-up (measured with -malloc_view: ~1000 B per local fine dof).
+  if (ranks > 1) bytes += dofs * 1000.0;
+  bytes += 100.0 * 1024 * 1024;  // PETSc + Open MPI baseline
   return static_cast<std::uint64_t>(bytes);
 }
 

@@ -15,8 +15,12 @@
 ///   - the replicated setup arrays (fixed flags 1 B and F 8 B x cases per dof of the WHOLE grid,
 ///     passive 1 B per element of the whole grid), freed before the first iteration but counted
 ///     (the set-up peak overlaps the matrices' allocation);
-///   - PETSc + MPI baseline: 60 MiB per rank.
-/// Calibrated against the peak resident size of `blue topopt 3d --solver petsc` (topopt/README.md).
+///   - with more than one rank, the parallel PtAP's MPIAIJ copy of the interpolation and its
+///     symbolic work space at set-up: ~1000 B per local dof (PETSc -malloc_view);
+///   - PETSc + Open MPI baseline: 100 MiB per rank.
+/// Measured peak resident sizes (tools/bench/petsc/bench_petsc, VmHWM of the largest rank) against
+/// this estimate: 80x40x40 1 rank 551 MiB (est. 671), 2 ranks 500 MiB (582); 160x80x80 1 rank
+/// 4026 MiB (4535), 2 ranks 3578 MiB (3842).
 #include <cstdint>
 
 #include "topopt/problem.hpp"

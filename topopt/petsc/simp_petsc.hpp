@@ -8,15 +8,17 @@
 ///     node it owns (TopOpt_in_PETSc's layout, Aage, Andreassen & Lazarov, Struct Multidisc
 ///     Optim 51:565-572, 2015). Every element and node vector (x, xPhys, dc, U, F) is
 ///     distributed; rank 0 gathers xPhys at the end for the outputs.
-///   - stiffness: K(E) = sum_e E_e KE assembled per rank into an MPIAIJ matrix every design
-///     iteration (MatSetValuesLocal); supported dofs are dropped from the element matrices and
-///     get a diagonal E0 KE_00 (their rows and columns are otherwise zero, the load 0).
+///   - stiffness: K(E) = sum_e E_e KE assembled into an MPIAIJ matrix every design iteration,
+///     row by row by the rank that owns the node (the moduli of adjacent elements owned by a
+///     neighbour come from the element DMDA's ghost layer), so no entry crosses ranks;
+///     supported dofs' rows and columns are zero but for a diagonal E0 KE_00 (load 0).
 ///   - linear solver: PETSc CG (unpreconditioned residual norm, stopped at
 ///     ||f - K u|| <= rtol ||f|| like the mgcg backend), preconditioned by one V-cycle of PCMG:
 ///     trilinear DMDA interpolation, Galerkin coarse operators (PCMGSetGalerkin), Chebyshev /
-///     Jacobi smoothing (degree LinearSolverOptions::mg_smoother_degree, default 2, interval
-///     [0.1, 1.1] x the estimated largest eigenvalue), and a redundant direct (LU) solve of
-///     the coarsest level. Levels: an axis is halved while its element count is even and >= 4
+///     point-Jacobi smoothing (degree LinearSolverOptions::mg_smoother_degree, default 2; on the
+///     fine level the interval [0.1, 1] x mu with mu = lambda_max(diag(KE)^-1 KE), a bound for
+///     any moduli; on coarse levels [0.1, 1.1] x a 10-step CG estimate), and a redundant direct
+///     (LU) solve of the coarsest level. Levels: an axis is halved while its element count is even and >= 4
 ///     (DMDA interpolation needs nested grids; odd axes are kept), until the coarsest level has
 ///     <= 3000 dofs or nothing can be halved. Warm start from the previous design's U.
 ///     PETSc options (PETSC_OPTIONS, e.g. -ksp_monitor) are applied after these settings.
