@@ -75,6 +75,7 @@ void register_materials(CLI::App& app, Cli& cli) {
   sub->footer("Example:\n  blue materials --list\n  blue materials --design my-robot.yaml --json\n"
               "Exit codes: 0 listed, 2 bad input.");
   sub->callback([=, &cli] {
+    (void)list;  // captured so that --list's flag outlives register_materials (CLI11 writes it while parsing)
     const std::map<std::string, Material> lib =
         design->empty() && sets->empty() ? builtin_materials() : load_design_with_overrides(*design, *sets).materials;
     if (*json) {
