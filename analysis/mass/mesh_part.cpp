@@ -123,4 +123,12 @@ MeshPartResult mesh_part_mass(meshes::TriangleMesh mesh, const std::string& name
   return r;
 }
 
+MeshFileMass mesh_file_mass(const std::string& path, const meshes::ReadOptions& read, const MeshPartOptions& options) {
+  meshes::MeshFile f = meshes::read_mesh(path, read);
+  MeshFileMass out;
+  out.part = mesh_part_mass(std::move(f.mesh), path, options);
+  out.info = std::move(f.info);
+  return out;
+}
+
 }  // namespace blue::mass

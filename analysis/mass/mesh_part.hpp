@@ -26,6 +26,7 @@
 
 #include "analysis/mass/mass_properties.hpp"
 #include "meshes/cgal/mesh_checks.hpp"
+#include "meshes/io/read_mesh.hpp"
 #include "meshes/mesh.hpp"
 #include "meshes/weld.hpp"
 
@@ -75,6 +76,17 @@ struct MeshPartResult {
 /// problems and suggests --repair. A mesh that is only inside-out is flipped with a warning.
 /// A self-intersection that remains after repair is a warning (the overlap counts twice).
 MeshPartResult mesh_part_mass(meshes::TriangleMesh mesh, const std::string& name, const MeshPartOptions& options);
+
+/// One mesh file read and weighed: what `blue mass FILE` computes for each file (and what
+/// tools/bench/mass times). `info` is the reader's account of the file.
+struct MeshFileMass {
+  meshes::MeshFileInfo info;
+  MeshPartResult part;
+};
+
+/// Reads `path` (meshes::read_mesh) and weighs its mesh (mesh_part_mass, named by `path`); the
+/// mesh is moved, not copied. Throws what those throw.
+MeshFileMass mesh_file_mass(const std::string& path, const meshes::ReadOptions& read, const MeshPartOptions& options);
 
 /// FDM mass properties of a closed outward mesh (see the models above). Notes are appended.
 MassProperties printed_mass_properties(const meshes::TriangleMesh& mesh, double density, const PrintSettings& print,

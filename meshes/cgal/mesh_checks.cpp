@@ -20,11 +20,16 @@
 #include <cstdint>
 #include <numeric>
 #include <sstream>
+#include <atomic>
+#include <exception>
+#include <future>
+#include <memory>
 #include <thread>
 
 #include <Eigen/Geometry>
 
 #include "analysis/input_error.hpp"
+#include "meshes/big_vector.hpp"
 
 namespace blue::meshes {
 namespace {
@@ -34,7 +39,7 @@ using Point = K::Point_3;
 namespace PMP = CGAL::Polygon_mesh_processing;
 
 struct UnionFind {
-  std::vector<int> parent;
+  BigVector<int> parent;
   explicit UnionFind(std::size_t n) : parent(n) { std::iota(parent.begin(), parent.end(), 0); }
   int find(int x) {
     while (parent[static_cast<std::size_t>(x)] != x) {
@@ -132,6 +137,243 @@ bool faces_intersect(const std::array<Point, 3>& t, const std::array<Point, 3>& 
   return CGAL::do_intersect(T, U);
 }
 
+// Intersecting face pairs: how many, and the five smallest (a, b), a < b, in order.
+struct PairTally {
+  std::size_t count = 0;
+  std::vector<std::pair<std::size_t, std::size_t>> smallest;
+  void example(std::pair<std::size_t, std::size_t> p) {
+    if (smallest.size() == 5 && !(p < smallest.back())) return;
+    smallest.insert(std::upper_bound(smallest.begin(), smallest.end(), p), p);
+    if (smallest.size() > 5) smallest.pop_back();
+  }
+  void add(std::size_t a, std::size_t b) {
+    ++count;
+    example({std::min(a, b), std::max(a, b)});
+  }
+  void merge(const PairTally& o) {
+    count += o.count;
+    for (const auto& p : o.smallest) example(p);
+  }
+};
+
+using Box = CGAL::Box_intersection_d::Box_with_info_d<double, 3, std::size_t>;
+
+// Self-intersections of the non-degenerate faces. Every pair of faces whose closed bounding
+// boxes overlap is tested exactly once with faces_intersect() (exact predicates), so the count
+// does not depend on how candidates are found:
+//  - a uniform grid of cells about twice the mean face size; a face is listed in every cell
+//    its box (rounded outward to float) touches, and a pair is tested only in the cell that
+//    holds the low corner of the two boxes' overlap (that cell is in both faces' ranges);
+//  - faces whose box spans more than 64 cells are tested against all others with CGAL's
+//    box_intersection_d (Zomorodian & Edelsbrunner), and so is the whole mesh when its boxes
+//    are not finite in float or the grid would hold too many pairs (very uneven face sizes).
+// Work is split into tasks (the large faces; chunks of cells) that any number of threads
+// take from one counter; the result is the same for any split.
+class SelfIntersectionSearch {
+ public:
+  SelfIntersectionSearch(const TriangleMesh& mesh, const BigVector<Point>& pts, const std::vector<char>& degenerate)
+      : mesh_(mesh), pts_(pts), degenerate_(degenerate) {}
+
+  void build() {
+    const std::size_t m = mesh_.triangle_count();
+    box_.resize(m);
+    float glo[3] = {INFINITY, INFINITY, INFINITY}, ghi[3] = {-INFINITY, -INFINITY, -INFINITY};
+    double sum_extent = 0;
+    std::size_t faces = 0;
+    bool finite = true;
+    for (std::size_t f = 0; f < m; ++f) {
+      if (degenerate_[f]) continue;
+      const Point& a = pts_[corner(f, 0)];
+      const Point& b = pts_[corner(f, 1)];
+      const Point& c = pts_[corner(f, 2)];
+      float extent = 0;
+      for (int k = 0; k < 3; ++k) {
+        const double lo = std::min({a[k], b[k], c[k]}), hi = std::max({a[k], b[k], c[k]});
+        float l = static_cast<float>(lo), h = static_cast<float>(hi);
+        if (double(l) > lo) l = std::nextafter(l, -INFINITY);
+        if (double(h) < hi) h = std::nextafter(h, INFINITY);
+        box_[f][k] = l;
+        box_[f][3 + k] = h;
+        glo[k] = std::min(glo[k], l);
+        ghi[k] = std::max(ghi[k], h);
+        extent = std::max(extent, h - l);
+      }
+      finite &= std::isfinite(extent);
+      sum_extent += extent;
+      ++faces;
+    }
+    if (faces == 0) return;
+    for (int k = 0; k < 3; ++k) finite &= std::isfinite(glo[k]) && std::isfinite(ghi[k]) && std::isfinite(ghi[k] - glo[k]);
+    if (!finite) {
+      whole_mesh_by_boxes_ = true;
+      tasks_ = 1;
+      return;
+    }
+    // Cell size: twice the mean face extent, widened until there are at most 2 m + 64 cells.
+    double s = 2 * sum_extent / double(faces);
+    const double span = std::max({double(ghi[0]) - glo[0], double(ghi[1]) - glo[1], double(ghi[2]) - glo[2]});
+    if (!(s > 0)) s = span > 0 ? span : 1.0;
+    for (;;) {
+      double cells = 1;
+      for (int k = 0; k < 3; ++k) cells *= std::floor((double(ghi[k]) - glo[k]) / s) + 1;
+      if (cells <= 2.0 * double(m) + 64) break;
+      s *= 1.25;
+    }
+    for (int k = 0; k < 3; ++k) {
+      origin_[k] = glo[k];
+      inv_cell_ = 1 / s;
+      dims_[k] = static_cast<int>(std::floor((double(ghi[k]) - glo[k]) / s)) + 1;
+    }
+    const std::size_t ncells = std::size_t(dims_[0]) * std::size_t(dims_[1]) * std::size_t(dims_[2]);
+    // Cell lists (CSR), faces of more than 64 cells aside.
+    start_.assign(ncells + 1, 0);
+    std::vector<char> large(m, 0);
+    for (std::size_t f = 0; f < m; ++f) {
+      if (degenerate_[f]) continue;
+      int lo[3], hi[3];
+      range(f, lo, hi);
+      const std::size_t cover = std::size_t(hi[0] - lo[0] + 1) * std::size_t(hi[1] - lo[1] + 1) * std::size_t(hi[2] - lo[2] + 1);
+      if (cover > 64) {
+        large[f] = 1;
+        large_.push_back(f);
+        continue;
+      }
+      for (int z = lo[2]; z <= hi[2]; ++z)
+        for (int y = lo[1]; y <= hi[1]; ++y)
+          for (int x = lo[0]; x <= hi[0]; ++x) ++start_[cell_index(x, y, z) + 1];
+    }
+    // Too many pairs in crowded cells (a fine detail in a coarse mesh): boxes for everything.
+    double pairs = 0;
+    std::size_t total = 0;
+    for (std::size_t c = 1; c <= ncells; ++c) {
+      const double k = start_[c];
+      pairs += 0.5 * k * (k - 1);
+      total += start_[c];
+    }
+    if (pairs > 256.0 * double(m) + 1e6 || total > 0xFFFFFFFFu) {
+      whole_mesh_by_boxes_ = true;
+      tasks_ = 1;
+      start_.clear();
+      large_.clear();
+      return;
+    }
+    for (std::size_t c = 0; c < ncells; ++c) start_[c + 1] += start_[c];
+    entries_.resize(start_[ncells]);
+    {
+      BigVector<std::uint32_t> cursor(start_.begin(), start_.end() - 1);
+      for (std::size_t f = 0; f < m; ++f) {
+        if (degenerate_[f] || large[f]) continue;
+        int lo[3], hi[3];
+        range(f, lo, hi);
+        for (int z = lo[2]; z <= hi[2]; ++z)
+          for (int y = lo[1]; y <= hi[1]; ++y)
+            for (int x = lo[0]; x <= hi[0]; ++x) entries_[cursor[cell_index(x, y, z)]++] = static_cast<std::uint32_t>(f);
+      }
+    }
+    chunk_ = 2048;
+    tasks_ = 1 + (ncells + chunk_ - 1) / chunk_;  // task 0: the large faces
+  }
+
+  // Takes tasks until none is left (any number of threads may call it at once).
+  void work(PairTally& out) {
+    std::vector<Entry> list;
+    for (std::size_t t = next_++; t < tasks_; t = next_++) {
+      if (whole_mesh_by_boxes_) {
+        all_by_boxes(out);
+      } else if (t == 0) {
+        large_faces(out);
+      } else {
+        const std::size_t ncells = start_.size() - 1;
+        const std::size_t c1 = std::min(ncells, t * chunk_);
+        for (std::size_t c = (t - 1) * chunk_; c < c1; ++c) cell(c, list, out);
+      }
+    }
+  }
+
+ private:
+  std::size_t corner(std::size_t f, int c) const { return static_cast<std::size_t>(mesh_.F(static_cast<Eigen::Index>(f), c)); }
+  std::array<Point, 3> tri(std::size_t f) const { return {pts_[corner(f, 0)], pts_[corner(f, 1)], pts_[corner(f, 2)]}; }
+  int coord(double x, int k) const {
+    const int c = static_cast<int>((x - origin_[k]) * inv_cell_);
+    return std::min(std::max(c, 0), dims_[k] - 1);
+  }
+  void range(std::size_t f, int lo[3], int hi[3]) const {
+    for (int k = 0; k < 3; ++k) {
+      lo[k] = coord(box_[f][k], k);
+      hi[k] = coord(box_[f][3 + k], k);
+    }
+  }
+  std::size_t cell_index(int x, int y, int z) const {
+    return (std::size_t(z) * std::size_t(dims_[1]) + std::size_t(y)) * std::size_t(dims_[0]) + std::size_t(x);
+  }
+  // One cell: its faces sorted by box low x, swept (a pair is a candidate while the second
+  // face's low x is within the first's box).
+  struct Entry {
+    std::array<float, 6> box;
+    std::uint32_t face;
+  };
+  void cell(std::size_t c, std::vector<Entry>& list, PairTally& out) const {
+    const std::uint32_t b = start_[c], e = start_[c + 1];
+    if (e - b < 2) return;
+    const int cx = static_cast<int>(c % std::size_t(dims_[0]));
+    const int cy = static_cast<int>((c / std::size_t(dims_[0])) % std::size_t(dims_[1]));
+    const int cz = static_cast<int>(c / (std::size_t(dims_[0]) * std::size_t(dims_[1])));
+    list.clear();
+    for (std::uint32_t i = b; i < e; ++i) list.push_back({box_[entries_[i]], entries_[i]});
+    std::sort(list.begin(), list.end(), [](const Entry& x, const Entry& y) { return x.box[0] < y.box[0]; });
+    for (std::size_t i = 0; i < list.size(); ++i) {
+      const std::array<float, 6>& p = list[i].box;
+      for (std::size_t j = i + 1; j < list.size() && list[j].box[0] <= p[3]; ++j) {
+        const std::array<float, 6>& q = list[j].box;
+        if (p[1] > q[4] || q[1] > p[4] || p[2] > q[5] || q[2] > p[5]) continue;
+        // q[0] >= p[0]: the overlap's low corner is (q[0], max y, max z).
+        if (coord(q[0], 0) != cx || coord(std::max(p[1], q[1]), 1) != cy || coord(std::max(p[2], q[2]), 2) != cz)
+          continue;  // tested in the cell that owns the overlap
+        if (faces_intersect(tri(list[i].face), tri(list[j].face))) out.add(list[i].face, list[j].face);
+      }
+    }
+  }
+  Box exact_box(std::size_t f) const {
+    return Box(pts_[corner(f, 0)].bbox() + pts_[corner(f, 1)].bbox() + pts_[corner(f, 2)].bbox(), f);
+  }
+  auto callback(PairTally& out) const {
+    return [this, &out](const Box& a, const Box& b) {
+      if (faces_intersect(tri(a.info()), tri(b.info()))) out.add(a.info(), b.info());
+    };
+  }
+  // The large faces against each other and against every listed face.
+  void large_faces(PairTally& out) const {
+    if (large_.empty()) return;
+    std::vector<Box> big, rest;
+    for (std::size_t f : large_) big.push_back(exact_box(f));
+    std::vector<char> is_large(mesh_.triangle_count(), 0);
+    for (std::size_t f : large_) is_large[f] = 1;
+    for (std::size_t f = 0; f < mesh_.triangle_count(); ++f)
+      if (!degenerate_[f] && !is_large[f]) rest.push_back(exact_box(f));
+    CGAL::box_self_intersection_d(big.begin(), big.end(), callback(out));
+    if (!rest.empty()) CGAL::box_intersection_d(big.begin(), big.end(), rest.begin(), rest.end(), callback(out));
+  }
+  void all_by_boxes(PairTally& out) const {
+    std::vector<Box> boxes;
+    for (std::size_t f = 0; f < mesh_.triangle_count(); ++f)
+      if (!degenerate_[f]) boxes.push_back(exact_box(f));
+    CGAL::box_self_intersection_d(boxes.begin(), boxes.end(), callback(out));
+  }
+
+  const TriangleMesh& mesh_;
+  const BigVector<Point>& pts_;
+  const std::vector<char>& degenerate_;
+  BigVector<std::array<float, 6>> box_;  // per face: lo xyz, hi xyz, rounded outward
+  double origin_[3] = {0, 0, 0};
+  double inv_cell_ = 1;
+  int dims_[3] = {1, 1, 1};
+  BigVector<std::uint32_t> start_, entries_;
+  std::vector<std::size_t> large_;
+  bool whole_mesh_by_boxes_ = false;
+  std::size_t chunk_ = 1, tasks_ = 0;
+  std::atomic<std::size_t> next_{0};
+};
+
 }  // namespace
 
 bool MeshCheck::ok() const {
@@ -152,7 +394,7 @@ MeshCheck check_mesh(const TriangleMesh& mesh, bool check_self_intersections) {
     r.problems.push_back("no triangles");
     return r;
   }
-  std::vector<Point> pts(n);
+  BigVector<Point> pts(n);
   for (std::size_t i = 0; i < n; ++i) {
     const auto k = static_cast<Eigen::Index>(i);
     pts[i] = Point(mesh.V(k, 0), mesh.V(k, 1), mesh.V(k, 2));
@@ -168,10 +410,42 @@ MeshCheck check_mesh(const TriangleMesh& mesh, bool check_self_intersections) {
     r.degenerate_faces += degenerate[f];
   }
 
+  // 7 (begun here, collected below). Self-intersections need only the points and the
+  //    degenerate faces: on large meshes a second thread builds the search and takes its tasks
+  //    while this one does sections 2-6, then joins in.
+  std::unique_ptr<SelfIntersectionSearch> si;
+  PairTally si_here, si_there;
+  std::promise<void> si_built;
+  std::future<void> si_ready = si_built.get_future();
+  struct Joiner {
+    std::thread t;
+    ~Joiner() {
+      if (t.joinable()) t.join();
+    }
+  } si_worker;
+  if (check_self_intersections) {
+    si = std::make_unique<SelfIntersectionSearch>(mesh, pts, degenerate);
+    if (m >= 20000 && std::thread::hardware_concurrency() >= 2) {
+      si_worker.t = std::thread([&] {
+        try {
+          si->build();
+          si_built.set_value();
+        } catch (...) {
+          si_built.set_exception(std::current_exception());
+          return;
+        }
+        si->work(si_there);
+      });
+    } else {
+      si->build();
+      si_built.set_value();
+    }
+  }
+
   // 2. Duplicate faces: same three vertices (either orientation) as an earlier face. Faces
   //    are bucketed by their smallest vertex (linear time), then compared within a bucket.
   {
-    std::vector<std::array<int, 3>> key(m);
+    BigVector<std::array<int, 3>> key(m);
     std::vector<int> start(n + 1, 0);
     for (std::size_t f = 0; f < m; ++f) {
       std::array<int, 3> k{mesh.F(static_cast<Eigen::Index>(f), 0), mesh.F(static_cast<Eigen::Index>(f), 1), mesh.F(static_cast<Eigen::Index>(f), 2)};
@@ -180,7 +454,8 @@ MeshCheck check_mesh(const TriangleMesh& mesh, bool check_self_intersections) {
       ++start[static_cast<std::size_t>(k[0]) + 1];
     }
     for (std::size_t v = 0; v < n; ++v) start[v + 1] += start[v];
-    std::vector<int> cursor(start.begin(), start.end() - 1), bucket(m);
+    std::vector<int> cursor(start.begin(), start.end() - 1);
+    BigVector<int> bucket(m);
     for (std::size_t f = 0; f < m; ++f) bucket[static_cast<std::size_t>(cursor[static_cast<std::size_t>(key[f][0])]++)] = static_cast<int>(f);
     for (std::size_t v = 0; v < n; ++v) {
       const auto b = bucket.begin() + start[v], e = bucket.begin() + start[v + 1];
@@ -208,7 +483,7 @@ MeshCheck check_mesh(const TriangleMesh& mesh, bool check_self_intersections) {
       for (int c = 0; c < 3; ++c) ++start[std::min(corner(f, c), corner(f, (c + 1) % 3)) + 1];
     }
     for (std::size_t v = 0; v < n; ++v) start[v + 1] += start[v];
-    std::vector<HalfEdge> he(static_cast<std::size_t>(start[n]));
+    BigVector<HalfEdge> he(static_cast<std::size_t>(start[n]));
     {
       std::vector<int> cursor(start.begin(), start.end() - 1);
       for (std::size_t f = 0; f < m; ++f) {
@@ -273,8 +548,7 @@ MeshCheck check_mesh(const TriangleMesh& mesh, bool check_self_intersections) {
   bounding_box(mesh, lo, hi);
   const Eigen::Vector3d o = 0.5 * (lo + hi);
   const double diag = (hi - lo).norm();
-  std::vector<int> root_of(m);
-  std::vector<int> shell_id(m, -1);
+  BigVector<int> shell_id(m, -1);
   std::vector<double> shell_v6;
   std::vector<Eigen::Vector3d> shell_lo, shell_hi;
   double v6 = 0;
@@ -351,7 +625,7 @@ MeshCheck check_mesh(const TriangleMesh& mesh, bool check_self_intersections) {
   {
     r.near_coincident_tolerance = 1e-6 * diag;
     const double tol = r.near_coincident_tolerance;
-    std::vector<std::pair<double, int>> order(n);
+    BigVector<std::pair<double, int>> order(n);
     for (std::size_t i = 0; i < n; ++i) order[i] = {mesh.V(static_cast<Eigen::Index>(i), 0), static_cast<int>(i)};
     std::sort(order.begin(), order.end());
     std::vector<char> counted_exact(n, 0);
@@ -370,65 +644,15 @@ MeshCheck check_mesh(const TriangleMesh& mesh, bool check_self_intersections) {
     }
   }
 
-  // 7. Self-intersections: candidate pairs by bounding boxes (CGAL box_intersection_d), then
-  //    exact tests. Large meshes: two threads, split at the median of the boxes' min x; the
-  //    pairs across the split are those of the left boxes reaching past it.
+  // 7. Self-intersections (SelfIntersectionSearch): this thread takes what tasks are left.
   if (check_self_intersections) {
     r.self_intersections_checked = true;
-    using Box = CGAL::Box_intersection_d::Box_with_info_d<double, 3, std::size_t>;
-    std::vector<Box> boxes;
-    boxes.reserve(m);
-    for (std::size_t f = 0; f < m; ++f) {
-      if (degenerate[f]) continue;
-      const auto bb = pts[corner(f, 0)].bbox() + pts[corner(f, 1)].bbox() + pts[corner(f, 2)].bbox();
-      boxes.emplace_back(bb, f);
-    }
-    auto tri = [&](std::size_t f) {
-      return std::array<Point, 3>{pts[corner(f, 0)], pts[corner(f, 1)], pts[corner(f, 2)]};
-    };
-    struct Found {
-      std::size_t count = 0;
-      std::vector<std::pair<std::size_t, std::size_t>> pairs;  // capped
-    };
-    auto callback = [&](Found& out) {
-      return [&tri, &out](const Box& a, const Box& b) {
-        if (!faces_intersect(tri(a.info()), tri(b.info()))) return;
-        ++out.count;
-        if (out.pairs.size() < 1000) out.pairs.emplace_back(std::min(a.info(), b.info()), std::max(a.info(), b.info()));
-      };
-    };
-    Found left, right, cross;
-    if (boxes.size() < 50000) {
-      CGAL::box_self_intersection_d(boxes.begin(), boxes.end(), callback(left));
-    } else {
-      auto mid = boxes.begin() + static_cast<std::ptrdiff_t>(boxes.size() / 2);
-      std::nth_element(boxes.begin(), mid, boxes.end(), [](const Box& a, const Box& b) { return a.min_coord(0) < b.min_coord(0); });
-      const double split = mid->min_coord(0);
-      std::vector<Box> L(boxes.begin(), mid), R(mid, boxes.end());
-      std::vector<Box> reach;  // left boxes that reach past the split
-      double reach_max = -INFINITY;
-      for (const Box& b : L)
-        if (b.max_coord(0) >= split) {
-          reach.push_back(b);
-          reach_max = std::max(reach_max, b.max_coord(0));
-        }
-      std::vector<Box> near;  // right boxes the reaching ones can touch
-      for (const Box& b : R)
-        if (b.min_coord(0) <= reach_max) near.push_back(b);
-      std::thread worker([&] { CGAL::box_self_intersection_d(R.begin(), R.end(), callback(right)); });
-      CGAL::box_self_intersection_d(L.begin(), L.end(), callback(left));
-      if (!reach.empty() && !near.empty())
-        CGAL::box_intersection_d(reach.begin(), reach.end(), near.begin(), near.end(), callback(cross));
-      worker.join();
-    }
-    std::vector<std::pair<std::size_t, std::size_t>> all;
-    for (Found* f : {&left, &right, &cross}) {
-      r.self_intersecting_pairs += f->count;
-      all.insert(all.end(), f->pairs.begin(), f->pairs.end());
-    }
-    std::sort(all.begin(), all.end());
-    all.resize(std::min<std::size_t>(all.size(), 5));
-    r.self_intersection_examples = all;
+    si_ready.get();  // rethrows a failed build
+    si->work(si_here);
+    if (si_worker.t.joinable()) si_worker.t.join();
+    si_here.merge(si_there);
+    r.self_intersecting_pairs = si_here.count;
+    r.self_intersection_examples = si_here.smallest;
     r.self_intersecting = r.self_intersecting_pairs > 0;
   }
 

@@ -140,13 +140,20 @@ std::size_t merge_identical_vertices(TriangleMesh& mesh) {
   return n - kept;
 }
 
-MeshFile read_binary_stl(const std::string& bytes, const std::string& name, LengthUnit unit) {
+namespace {
+
+// Binary STL from its 84-byte header, its size and a source of triangle records:
+// `block(first, count)` returns the 50-byte records first .. first + count - 1 (count <= the
+// block size the source was made with). Corners are welded (bit-identical coordinates) as
+// they are read, and the stored normals compared, in one pass.
+template <class Block>
+MeshFile binary_stl(const char* header, std::uint64_t size, Block&& block, std::size_t block_triangles,
+                    const std::string& name, LengthUnit unit) {
   MeshFile out = detail::new_mesh_file(name, "binary STL", unit);
   MeshFileInfo& info = out.info;
-  const std::uint64_t size = bytes.size();
   if (size < 84) fail(name, "binary STL shorter than its 84-byte header (" + std::to_string(size) + " bytes)");
   std::uint32_t count;
-  std::memcpy(&count, bytes.data() + 80, 4);
+  std::memcpy(&count, header + 80, 4);
   // Refuse before allocating: the header count must match the file size exactly.
   if (!is_binary_stl_size(size, count)) {
     const std::uint64_t want = 84 + 50 * static_cast<std::uint64_t>(count);
@@ -160,45 +167,54 @@ MeshFile read_binary_stl(const std::string& bytes, const std::string& name, Leng
   }
   if (count == 0) fail(name, "binary STL with 0 triangles: nothing to read");
   if (count > 500000000u) fail(name, "binary STL with " + std::to_string(count) + " triangles: more than the 500 million this reader accepts");
-  info.header = printable(bytes.data(), 80);
+  info.header = printable(header, 80);
 
   // Read the triangles, welding bit-identical corners and comparing stored normals.
   const std::size_t n = count;
   out.mesh.F.resize(static_cast<Eigen::Index>(n), 3);
+  int* F = out.mesh.F.data();  // row-major: corners of triangle t at 3t, 3t + 1, 3t + 2
   VertexWelder<std::uint32_t> weld(n / 2 + 16);
-  const char* p = bytes.data() + 84;
-  for (std::size_t t = 0; t < n; ++t, p += 50) {
-    float f[12];
-    std::memcpy(f, p, 48);
-    for (int k = 3; k < 12; ++k)
-      if (!std::isfinite(f[k]))
-        fail(name, "triangle " + std::to_string(t) + " has a non-finite coordinate (" +
-                       std::to_string(f[k]) + ")");
-    for (int c = 0; c < 3; ++c)
-      out.mesh.F(static_cast<Eigen::Index>(t), c) =
-          weld.insert({float_key(f[3 + 3 * c]), float_key(f[4 + 3 * c]), float_key(f[5 + 3 * c])});
-    // Stored normal vs the normal of the vertex order (double, to not lose small triangles).
-    const double ux = double(f[6]) - f[3], uy = double(f[7]) - f[4], uz = double(f[8]) - f[5];
-    const double vx = double(f[9]) - f[3], vy = double(f[10]) - f[4], vz = double(f[11]) - f[5];
-    const double nx = uy * vz - uz * vy, ny = uz * vx - ux * vz, nz = ux * vy - uy * vx;
-    if (f[0] == 0.0f && f[1] == 0.0f && f[2] == 0.0f) ++info.zero_stored_normals;
-    else if (std::isfinite(f[0]) && std::isfinite(f[1]) && std::isfinite(f[2]) &&
-             nx * f[0] + ny * f[1] + nz * f[2] < 0.0)
-      ++info.normal_mismatches;
+  for (std::size_t t0 = 0; t0 < n; t0 += block_triangles) {
+    const std::size_t nb = std::min(block_triangles, n - t0);
+    const char* p = block(t0, nb);
+    for (std::size_t k = 0; k < nb; ++k, p += 50) {
+      const std::size_t t = t0 + k;
+      float f[12];
+      std::memcpy(f, p, 48);
+      for (int c = 3; c < 12; ++c)
+        if (!std::isfinite(f[c]))
+          fail(name, "triangle " + std::to_string(t) + " has a non-finite coordinate (" + std::to_string(f[c]) + ")");
+      if (k + 8 < nb) {  // the slots of a record ahead: the table is much larger than the caches
+        float g[9];
+        std::memcpy(g, p + 8 * 50 + 12, 36);
+        for (int c = 0; c < 3; ++c) weld.prefetch({float_key(g[3 * c]), float_key(g[3 * c + 1]), float_key(g[3 * c + 2])});
+      }
+      for (int c = 0; c < 3; ++c)
+        F[3 * t + static_cast<std::size_t>(c)] = weld.insert({float_key(f[3 + 3 * c]), float_key(f[4 + 3 * c]), float_key(f[5 + 3 * c])});
+      // Stored normal vs the normal of the vertex order (double, to not lose small triangles).
+      const double ux = double(f[6]) - f[3], uy = double(f[7]) - f[4], uz = double(f[8]) - f[5];
+      const double vx = double(f[9]) - f[3], vy = double(f[10]) - f[4], vz = double(f[11]) - f[5];
+      const double nx = uy * vz - uz * vy, ny = uz * vx - ux * vz, nz = ux * vy - uy * vx;
+      if (f[0] == 0.0f && f[1] == 0.0f && f[2] == 0.0f) ++info.zero_stored_normals;
+      else if (std::isfinite(f[0]) && std::isfinite(f[1]) && std::isfinite(f[2]) &&
+               nx * f[0] + ny * f[1] + nz * f[2] < 0.0)
+        ++info.normal_mismatches;
+    }
   }
   const auto& keys = weld.keys();
   const double s = info.metres_per_unit;
   out.mesh.V.resize(static_cast<Eigen::Index>(keys.size()), 3);
+  double* V = out.mesh.V.data();
   for (std::size_t i = 0; i < keys.size(); ++i)
-    for (int c = 0; c < 3; ++c) {
+    for (std::size_t c = 0; c < 3; ++c) {
       float v;
-      std::memcpy(&v, &keys[i][static_cast<std::size_t>(c)], 4);
-      out.mesh.V(static_cast<Eigen::Index>(i), c) = double(v) * s;
+      std::memcpy(&v, &keys[i][c], 4);
+      V[3 * i + c] = double(v) * s;
     }
   info.triangles = n;
   info.file_vertices = 3 * n;
   info.merged_vertices = 3 * n - keys.size();
-  info.objects.push_back(printable(bytes.data(), 80) + ": " + count_str(n, "triangles"));
+  info.objects.push_back(printable(header, 80) + ": " + count_str(n, "triangles"));
   info.notes.push_back("binary STL (size " + std::to_string(size) + " = 84 + 50 x " +
                        std::to_string(n) + ")" +
                        (lower(info.header).rfind("solid", 0) == 0 ? ", header starts with 'solid'" : ""));
@@ -209,6 +225,34 @@ MeshFile read_binary_stl(const std::string& bytes, const std::string& name, Leng
   if (info.zero_stored_normals)
     info.notes.push_back(count_str(info.zero_stored_normals, "stored normals are (0,0,0)"));
   return out;
+}
+
+// A binary STL file read in blocks of 65,536 records (3.3 MB) instead of whole: the file's
+// bytes are never all in memory at once.
+MeshFile read_binary_stl_file(std::ifstream& in, std::uint64_t size, const std::string& name, LengthUnit unit) {
+  char header[84] = {};
+  in.seekg(0);
+  in.read(header, 84);
+  if (in.gcount() != 84) fail(name, "short read");
+  constexpr std::size_t block_triangles = 65536;
+  std::vector<char> buffer;
+  auto block = [&](std::size_t first, std::size_t count) {
+    buffer.resize(count * 50);
+    in.seekg(static_cast<std::streamoff>(84 + 50 * static_cast<std::uint64_t>(first)));
+    in.read(buffer.data(), static_cast<std::streamsize>(buffer.size()));
+    if (static_cast<std::size_t>(in.gcount()) != buffer.size()) fail(name, "short read");
+    return static_cast<const char*>(buffer.data());
+  };
+  return binary_stl(header, size, block, block_triangles, name, unit);
+}
+
+}  // namespace
+
+MeshFile read_binary_stl(const std::string& bytes, const std::string& name, LengthUnit unit) {
+  char header[84] = {};
+  std::memcpy(header, bytes.data(), std::min<std::size_t>(84, bytes.size()));
+  auto block = [&](std::size_t first, std::size_t) { return bytes.data() + 84 + 50 * first; };
+  return binary_stl(header, bytes.size(), block, std::size_t(1) << 62, name, unit);
 }
 
 namespace {
@@ -352,6 +396,13 @@ MeshFile read_with_assimp(const std::string& path, const std::string& format, do
   return out;
 }
 
+void set_unit(MeshFileInfo& info, const std::string& unit, double scale, const std::string& source) {
+  info.unit = unit;
+  info.metres_per_unit = scale;
+  info.unit_source = source;
+  info.notes.insert(info.notes.begin(), "unit " + unit + " (" + source + ")");
+}
+
 }  // namespace
 
 MeshFile read_mesh(const std::string& path, const ReadOptions& options) {
@@ -359,6 +410,25 @@ MeshFile read_mesh(const std::string& path, const ReadOptions& options) {
   static const char* known = ".stl, .obj, .ply, .off, .3mf";
   if (ext != ".stl" && ext != ".obj" && ext != ".ply" && ext != ".off" && ext != ".3mf")
     fail(path, "unknown mesh format '" + ext + "' (known: " + known + ")");
+  // A binary STL (its size is 84 + 50 x the count at byte 80) is read in blocks, not whole.
+  if (ext == ".stl" && !options.assimp_for_binary_stl) {
+    std::error_code ec;
+    if (std::filesystem::is_regular_file(path, ec)) {
+      const std::uint64_t size = std::filesystem::file_size(path, ec);
+      std::ifstream in(path, std::ios::binary);
+      char head[84];
+      if (!ec && size >= 84 && in && in.read(head, 84) && in.gcount() == 84) {
+        std::uint32_t count;
+        std::memcpy(&count, head + 80, 4);
+        if (is_binary_stl_size(size, count) && count > 0) {
+          const LengthUnit unit = options.units ? *options.units : LengthUnit::millimetre;
+          MeshFile out = read_binary_stl_file(in, size, path, unit);
+          set_unit(out.info, to_string(unit), metres_per_unit(unit), options.units ? "given" : "default (the file stores no unit)");
+          return out;
+        }
+      }
+    }
+  }
   const std::string bytes = slurp(path);
 
   // Unit: given, else the 3MF's own, else millimetres.
@@ -421,10 +491,7 @@ MeshFile read_mesh(const std::string& path, const ReadOptions& options) {
     // the parts read and checked above, re-packed as a plain stored zip in memory.
     out = read_with_assimp(path, "3MF", scale, options, package, "3mf");
   }
-  out.info.unit = unit;
-  out.info.metres_per_unit = scale;
-  out.info.unit_source = unit_source;
-  out.info.notes.insert(out.info.notes.begin(), "unit " + unit + " (" + unit_source + ")");
+  set_unit(out.info, unit, scale, unit_source);
   return out;
 }
 

@@ -21,6 +21,7 @@
 #include <vector>
 
 #include "analysis/input_error.hpp"
+#include "meshes/big_vector.hpp"
 #include "meshes/io/read_mesh.hpp"
 
 namespace blue::meshes::detail {
@@ -49,11 +50,7 @@ class VertexWelder {
   }
   // Returns the index of `k` (inserting it if new).
   int insert(const std::array<Word, 3>& k) {
-    std::uint64_t h = static_cast<std::uint64_t>(k[0]) * 0x9E3779B97F4A7C15ull;
-    h ^= (static_cast<std::uint64_t>(k[1]) + (h >> 31)) * 0xC2B2AE3D27D4EB4Full;
-    h ^= (static_cast<std::uint64_t>(k[2]) + (h >> 29)) * 0x165667B19E3779F9ull;
-    h ^= h >> 32;
-    std::size_t i = static_cast<std::size_t>(h) & mask_;
+    std::size_t i = slot(k);
     while (true) {
       Slot& s = slots_[i];
       if (s.id < 0) {
@@ -66,16 +63,25 @@ class VertexWelder {
       i = (i + 1) & mask_;
     }
   }
-  const std::vector<std::array<Word, 3>>& keys() const { return keys_; }
+  const BigVector<std::array<Word, 3>>& keys() const { return keys_; }
+  // Asks the cache for the slot of `k` (a key to be inserted soon).
+  void prefetch(const std::array<Word, 3>& k) const { __builtin_prefetch(&slots_[slot(k)]); }
 
  private:
+  std::size_t slot(const std::array<Word, 3>& k) const {
+    std::uint64_t h = static_cast<std::uint64_t>(k[0]) * 0x9E3779B97F4A7C15ull;
+    h ^= (static_cast<std::uint64_t>(k[1]) + (h >> 31)) * 0xC2B2AE3D27D4EB4Full;
+    h ^= (static_cast<std::uint64_t>(k[2]) + (h >> 29)) * 0x165667B19E3779F9ull;
+    h ^= h >> 32;
+    return static_cast<std::size_t>(h) & mask_;
+  }
   struct Slot {
     std::array<Word, 3> key{};
     int id = -1;
   };
-  std::vector<Slot> slots_;
+  BigVector<Slot> slots_;
   std::size_t mask_ = 0;
-  std::vector<std::array<Word, 3>> keys_;
+  BigVector<std::array<Word, 3>> keys_;
 };
 
 inline std::uint32_t float_key(float f) {

@@ -29,9 +29,12 @@ if(TARGET OpenMP::OpenMP_CXX)
   target_link_libraries(bench_mgcg PRIVATE OpenMP::OpenMP_CXX)
 endif()
 blue_warnings(bench_mgcg)
-# H3: mesh read + check + mass properties benchmark (bench_mass [--quick]).
+# H3: `blue mass` on a 1M-triangle STL: its stages, its function in process, and the whole
+# process (bench_mass [--quick] [--runs N] [--file STL] [--blue PATH]).
 add_executable(bench_mass mass/bench_mass.cpp)
 target_link_libraries(bench_mass PRIVATE blue::analysis blue::meshes)
+target_compile_definitions(bench_mass PRIVATE BLUE_EXE="$<TARGET_FILE:blue>")
+add_dependencies(bench_mass blue)
 blue_warnings(bench_mass)
 # Whole-process `blue check` timing, best of N, interleaving several builds for before/after
 # (bench_check [--runs N] [--json-runs M] [--blue PATH]...).

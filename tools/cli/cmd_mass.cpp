@@ -171,10 +171,10 @@ void run_mass(const MassArgs& a, Cli& cli) {
   bool all_closed = true;
   for (const auto& path : a.files) {
     const auto t0 = std::chrono::steady_clock::now();
-    progress(a.quiet, "mass: reading " + path);
-    meshes::MeshFile f = meshes::read_mesh(path, ro);
-    progress(a.quiet, fmt::format("mass: checking {} triangles", f.mesh.triangle_count()));
-    mass::MeshPartResult r = mass::mesh_part_mass(std::move(f.mesh), path, opt);
+    progress(a.quiet, "mass: reading, checking and weighing " + path);
+    mass::MeshFileMass fm = mass::mesh_file_mass(path, ro, opt);
+    const meshes::MeshFileInfo& info = fm.info;
+    mass::MeshPartResult& r = fm.part;
     if (measured) {
       r.notes.push_back(fmt::format("measured mass {:.4g} kg vs modelled {:.4g} kg: inertia scaled by {:.4g}", *measured,
                                     r.mp.mass, *measured / r.mp.mass));
@@ -185,11 +185,11 @@ void run_mass(const MassArgs& a, Cli& cli) {
     all_closed &= r.closed;
     nlohmann::json j = mass::to_json(r.mp);
     j["file"] = path;
-    j["format"] = f.info.format;
-    j["unit"] = f.info.unit;
-    j["unit_source"] = f.info.unit_source;
-    j["triangles"] = f.info.triangles;
-    j["objects"] = f.info.objects;
+    j["format"] = info.format;
+    j["unit"] = info.unit;
+    j["unit_source"] = info.unit_source;
+    j["triangles"] = info.triangles;
+    j["objects"] = info.objects;
     j["density_kg_m3"] = r.effective_density;
     j["closed"] = r.closed;
     j["check"] = check_json(r.check);
@@ -200,7 +200,7 @@ void run_mass(const MassArgs& a, Cli& cli) {
                    {"merged_vertices", r.weld->merged_vertices},
                    {"max_distance_m", r.weld->max_distance},
                    {"collapsed_faces", r.weld->collapsed_faces}};
-    j["read_notes"] = f.info.notes;
+    j["read_notes"] = info.notes;
     j["warnings"] = r.warnings;
     j["notes"] = r.notes;
     j["seconds"] = seconds;
@@ -208,9 +208,9 @@ void run_mass(const MassArgs& a, Cli& cli) {
     for (const auto& w : r.warnings) warnings.push_back(w);
     files.push_back(j);
     if (!a.json) {
-      std::cout << fmt::format("{}: {} ({} triangles, unit {} - {})\n", path, f.info.format, f.info.triangles, f.info.unit,
-                               f.info.unit_source);
-      for (const auto& n : f.info.notes) std::cout << "  read: " << n << "\n";
+      std::cout << fmt::format("{}: {} ({} triangles, unit {} - {})\n", path, info.format, info.triangles, info.unit,
+                               info.unit_source);
+      for (const auto& n : info.notes) std::cout << "  read: " << n << "\n";
       for (const auto& p : r.check.problems) std::cout << "  check: " << p << "\n";
       for (const auto& n : r.check.notes) std::cout << "  check: " << n << "\n";
       for (const auto& n : r.repair.actions) std::cout << "  repair: " << n << "\n";

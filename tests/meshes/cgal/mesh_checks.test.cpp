@@ -191,8 +191,9 @@ TEST_CASE("mesh_checks: soup self-intersection count agrees with CGAL PMP::self_
   CHECK(*none == 0);
 }
 
-TEST_CASE("mesh_checks: the two-thread self-intersection split finds what CGAL PMP finds (60k faces)", "[meshes][cgal][independent]") {
-  // Above 50,000 faces the box test runs in two halves plus the pairs across the split.
+TEST_CASE("mesh_checks: the two-thread self-intersection grid finds what CGAL PMP finds (60k faces)", "[meshes][cgal][independent]") {
+  // From 20,000 faces the grid search runs on a second thread beside the other checks, and
+  // both threads take its tasks (chunks of cells).
   TriangleMesh a = make_sphere(0.02, 176), b = make_sphere(0.02, 176);
   b.V.col(0).array() += 0.025;  // overlap across the median split plane
   append(a, b);
@@ -202,4 +203,40 @@ TEST_CASE("mesh_checks: the two-thread self-intersection split finds what CGAL P
   const MeshCheck c = check_mesh(a);
   CHECK(*pmp > 100);
   CHECK(c.self_intersecting_pairs == *pmp);
+}
+
+namespace {
+// Centroid of face f of `m` [m].
+Eigen::RowVector3d centroid(const TriangleMesh& m, Eigen::Index f) {
+  return (m.V.row(m.F(f, 0)) + m.V.row(m.F(f, 1)) + m.V.row(m.F(f, 2))) / 3.0;
+}
+}  // namespace
+
+TEST_CASE("mesh_checks: faces far larger than the grid cells are tested too (count as CGAL PMP's)", "[meshes][cgal][independent]") {
+  // A coarse sphere (faces ~20 mm) through a fine one of the same radius (faces ~1.6 mm,
+  // 39,600 of them): the grid cells are sized by the mean face (~3 mm), so most coarse faces span
+  // more than 64 cells and take the box-intersection path against all the others.
+  TriangleMesh a = make_sphere(0.05, 16), b = make_sphere(0.05, 200);
+  b.V.col(0).array() += 0.03;
+  append(a, b);
+  const auto pmp = pmp_self_intersection_count(a);
+  REQUIRE(pmp.has_value());
+  CHECK(*pmp > 0);
+  const MeshCheck c = check_mesh(a);
+  CHECK(c.self_intersecting_pairs == *pmp);
+  REQUIRE(c.self_intersection_examples.size() == 5);
+  CHECK(std::is_sorted(c.self_intersection_examples.begin(), c.self_intersection_examples.end()));
+}
+
+TEST_CASE("mesh_checks: a fine detail crowded into few grid cells is tested too (count as CGAL PMP's)", "[meshes][cgal][independent]") {
+  // 3,968 faces of ~0.1 m set the grid's cell size; a 0.1 mm sphere of 19,320 faces through one
+  // of them falls into one or two cells: too many pairs for the grid, so the whole mesh takes the
+  // box-intersection path.
+  TriangleMesh a = make_sphere(1.0, 64), b = make_sphere(1e-4, 140);
+  b.V.rowwise() += centroid(a, 1000);
+  append(a, b);
+  const auto pmp = pmp_self_intersection_count(a);
+  REQUIRE(pmp.has_value());
+  CHECK(*pmp > 0);
+  CHECK(check_mesh(a).self_intersecting_pairs == *pmp);
 }

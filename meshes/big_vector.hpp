@@ -1,0 +1,53 @@
+#pragma once
+/// std::vector for the large per-face and per-vertex arrays of meshes/ (checks, readers): a block
+/// of 4 MiB or more is allocated 2 MiB-aligned and marked MADV_HUGEPAGE, so that Linux backs it
+/// with 2 MiB transparent huge pages (THP "madvise" mode, the Debian default) and first touching
+/// it costs one page fault per 2 MiB instead of 512. A fresh process pays every fault of the
+/// memory it touches (a virtual machine pays more); `blue mass` of a 1M-triangle STL touches
+/// about 200 MB. Where THP is off or refused, the block is ordinary memory: only speed differs.
+#include <cstddef>
+#include <cstdlib>
+#include <new>
+#include <vector>
+
+#if defined(__linux__)
+#include <sys/mman.h>
+#endif
+
+namespace blue::meshes {
+
+template <class T>
+struct HugePageAllocator {
+  using value_type = T;
+  static constexpr std::size_t kHuge = std::size_t(2) << 20;      // 2 MiB page
+  static constexpr std::size_t kThreshold = std::size_t(4) << 20;  // smaller blocks: operator new
+  HugePageAllocator() noexcept = default;
+  template <class U>
+  HugePageAllocator(const HugePageAllocator<U>&) noexcept {}
+  T* allocate(std::size_t n) {
+    if (n > std::size_t(-1) / sizeof(T)) throw std::bad_array_new_length();
+    const std::size_t bytes = n * sizeof(T);
+    if (bytes < kThreshold) return static_cast<T*>(::operator new(bytes));
+    const std::size_t size = (bytes + kHuge - 1) / kHuge * kHuge;
+    void* p = std::aligned_alloc(kHuge, size);
+    if (!p) throw std::bad_alloc();
+#if defined(__linux__) && defined(MADV_HUGEPAGE)
+    ::madvise(p, size, MADV_HUGEPAGE);  // a refusal only costs speed
+#endif
+    return static_cast<T*>(p);
+  }
+  void deallocate(T* p, std::size_t n) noexcept {
+    if (n * sizeof(T) < kThreshold) ::operator delete(p);
+    else std::free(p);
+  }
+  template <class U>
+  bool operator==(const HugePageAllocator<U>&) const noexcept { return true; }
+  template <class U>
+  bool operator!=(const HugePageAllocator<U>&) const noexcept { return false; }
+};
+
+/// A std::vector whose large blocks use huge pages (see above).
+template <class T>
+using BigVector = std::vector<T, HugePageAllocator<T>>;
+
+}  // namespace blue::meshes
