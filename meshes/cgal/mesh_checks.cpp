@@ -311,6 +311,7 @@ class SelfIntersectionSearch {
   struct Entry {
     std::array<float, 6> box;
     std::uint32_t face;
+    std::array<Point, 3> tri;  // gathered once per cell, not once per pair
   };
   void cell(std::size_t c, std::vector<Entry>& list, PairTally& out) const {
     const std::uint32_t b = start_[c], e = start_[c + 1];
@@ -319,7 +320,7 @@ class SelfIntersectionSearch {
     const int cy = static_cast<int>((c / std::size_t(dims_[0])) % std::size_t(dims_[1]));
     const int cz = static_cast<int>(c / (std::size_t(dims_[0]) * std::size_t(dims_[1])));
     list.clear();
-    for (std::uint32_t i = b; i < e; ++i) list.push_back({box_[entries_[i]], entries_[i]});
+    for (std::uint32_t i = b; i < e; ++i) list.push_back({box_[entries_[i]], entries_[i], tri(entries_[i])});
     std::sort(list.begin(), list.end(), [](const Entry& x, const Entry& y) { return x.box[0] < y.box[0]; });
     for (std::size_t i = 0; i < list.size(); ++i) {
       const std::array<float, 6>& p = list[i].box;
@@ -329,7 +330,7 @@ class SelfIntersectionSearch {
         // q[0] >= p[0]: the overlap's low corner is (q[0], max y, max z).
         if (coord(q[0], 0) != cx || coord(std::max(p[1], q[1]), 1) != cy || coord(std::max(p[2], q[2]), 2) != cz)
           continue;  // tested in the cell that owns the overlap
-        if (faces_intersect(tri(list[i].face), tri(list[j].face))) out.add(list[i].face, list[j].face);
+        if (faces_intersect(list[i].tri, list[j].tri)) out.add(list[i].face, list[j].face);
       }
     }
   }
