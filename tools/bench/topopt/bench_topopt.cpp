@@ -10,6 +10,7 @@
 //                           ft 1 sensitivity / 2 density filter), as top88(...) in Octave
 //   bench_topopt --top3d NELX NELY NELZ VOLFRAC PENAL RMIN  one run of top3d.m's call (cantilever,
 //                           density filter, maxloop 200), as top3d(...) in Octave
+//   with --profile: the time of each step of the OC loop (solve, sensitivities, filter, OC ...)
 //   with --repeat N: the run N times, best s/iter printed (for a quiet figure on a busy machine);
 //   --mg-degree K, --mg-ratio Q, --mg-coarse W: multigrid smoother degree, Chebyshev ratio and
 //   coarsest-level work bound (defaults: the solver's)
@@ -30,7 +31,9 @@
 #include "topopt/problems/cantilever.hpp"
 #include "topopt/problems/mbb.hpp"
 #include "topopt/simp.hpp"
+#include "topopt/filter/density_filter.hpp"
 #include "topopt/solver/direct_cholesky.hpp"
+#include "topopt/update/oc_update.hpp"
 
 using namespace blue::topopt;
 using Clock = std::chrono::steady_clock;
@@ -67,6 +70,7 @@ static double one_solve_seconds(const Problem& p, SolverKind kind, int repeats, 
 static int g_only_nx = 0, g_only_ny = 0;
 static const char* g_only_solver = nullptr;
 static int g_repeat = 1;
+static bool g_profile = false;
 static int g_mg_degree = 0;
 static double g_mg_ratio = 0, g_mg_coarse = 0;
 
@@ -139,6 +143,8 @@ static void run_3d(bool quick) {
   std::printf("targets: 60x20x4 < 0.045 s/iter; 80x40x40 < 2 s/iter; 1M elements < 10 s/iter, < 4 GB\n");
 }
 
+static void profile_peer_case(const Problem& p, const SimpOptions& o);
+
 // One run of a peer's call, the way its .m file runs it: iterations, compliance, s/iter.
 static int run_peer_case(bool three_d, const std::vector<double>& a, int repeat) {
   Problem p = three_d ? cantilever_problem(int(a[0]), int(a[1]), int(a[2])) : mbb_problem(int(a[0]), int(a[1]));
@@ -153,6 +159,10 @@ static int run_peer_case(bool three_d, const std::vector<double>& a, int repeat)
   o.solver.mg_chebyshev_ratio = g_mg_ratio;
   o.solver.mg_coarse_work = g_mg_coarse;
   if (g_only_solver) o.solver.kind = !std::strcmp(g_only_solver, "direct") ? SolverKind::direct : SolverKind::mgcg;
+  if (g_profile) {
+    profile_peer_case(p, o);
+    return 0;
+  }
   double best = 1e300, best_setup = 1e300;
   SimpResult r;
   for (int t = 0; t < repeat; ++t) {
@@ -167,6 +177,73 @@ static int run_peer_case(bool three_d, const std::vector<double>& a, int repeat)
   return 0;
 }
 
+// --profile with --top88/--top3d: the OC loop of run_simp() (density filter, no passive
+// elements: top88 ft = 2 / top3d) rebuilt from the same library calls with a clock around each
+// step, so that the time per iteration splits into: moduli E = Emin + x^p (E0 - Emin), the
+// linear solve, element energies and dc, the filter's chain rule, the OC update, the density
+// filter and the change. Its iterations and c are printed to show it is the same run.
+static void profile_peer_case(const Problem& p, const SimpOptions& o) {
+  const Grid& g = p.grid;
+  const Eigen::Index nel = g.element_count();
+  const ElementDofs edof = element_dofs(g);
+  const Eigen::MatrixXd KE = unit_element_stiffness(g, p.material.poisson_ratio, p.material.thickness);
+  const Eigen::MatrixXd F = load_matrix(p);
+  auto solver = make_linear_solver(g, edof, KE, fixed_dofs(p), o.solver);
+  NeighbourhoodFilter filter(g, o.rmin);
+  const double E0 = p.material.youngs_modulus, Emin = p.material.emin_ratio * E0;
+  const std::vector<char> active(static_cast<std::size_t>(nel), 1);
+  Eigen::VectorXd dv;
+  filter.apply_transpose(Eigen::VectorXd::Ones(nel), dv);
+  Eigen::VectorXd x = Eigen::VectorXd::Constant(nel, o.volfrac), xPhys = x, xnew, E(nel), ce(nel), dc(nel), tmp(nel);
+  Eigen::MatrixXd U = Eigen::MatrixXd::Zero(F.rows(), F.cols());
+  OcSettings oc;
+  oc.move = o.move;
+  OcWorkspace ow;
+  enum { kE, kSolve, kSens, kChain, kOc, kFilter, kChange, kPhases };
+  const char* names[kPhases] = {"moduli E(x)", "linear solve", "energies + dc", "filter chain rule", "OC update",
+                                "density filter", "change"};
+  double t[kPhases] = {};
+  auto tick = [](Clock::time_point& t0) {
+    const auto t1 = Clock::now();
+    const double s = std::chrono::duration<double>(t1 - t0).count();
+    t0 = t1;
+    return s;
+  };
+  double change = 1, c = 0;
+  int loop = 0;
+  const auto start = Clock::now();
+  while (change > o.tolx && loop < o.max_iterations) {
+    ++loop;
+    auto t0 = Clock::now();
+    for (Eigen::Index e = 0; e < nel; ++e) E[e] = Emin + std::pow(xPhys[e], o.penal) * (E0 - Emin);
+    t[kE] += tick(t0);
+    solver->solve(E, F, U);
+    t[kSolve] += tick(t0);
+    dc.setZero();
+    c = 0;
+    for (Eigen::Index l = 0; l < F.cols(); ++l) {
+      element_energies(edof, KE, U.col(l), ce);
+      c += E.dot(ce);
+      for (Eigen::Index e = 0; e < nel; ++e) dc[e] -= o.penal * (E0 - Emin) * std::pow(xPhys[e], o.penal - 1) * ce[e];
+    }
+    t[kSens] += tick(t0);
+    filter.apply_transpose(dc, tmp);
+    dc = tmp;
+    t[kChain] += tick(t0);
+    oc_update(x, dc, dv, active, 0.0, o.volfrac * double(nel), oc, xnew, ow);
+    t[kOc] += tick(t0);
+    change = (xnew - x).cwiseAbs().maxCoeff();
+    x.swap(xnew);
+    t[kChange] += tick(t0);
+    filter.apply(x, xPhys);
+    t[kFilter] += tick(t0);
+  }
+  const double total = std::chrono::duration<double>(Clock::now() - start).count();
+  std::printf("profile (%s, %d iterations, c = %.4f): %.3f ms/iter\n", solver->name(), loop, c, total / loop * 1e3);
+  for (int k = 0; k < kPhases; ++k)
+    std::printf("  %-20s %8.3f ms/iter  %5.1f %%\n", names[k], t[k] / loop * 1e3, 100 * t[k] / total);
+}
+
 int main(int argc, char** argv) {
   std::setvbuf(stdout, nullptr, _IOLBF, 0);
   bool quick = false, do2 = true, do3 = true, peer_3d = false;
@@ -178,6 +255,7 @@ int main(int argc, char** argv) {
     else if (!std::strcmp(argv[i], "--grid") && i + 1 < argc) std::sscanf(argv[++i], "%dx%d", &g_only_nx, &g_only_ny);
     else if (!std::strcmp(argv[i], "--solver") && i + 1 < argc) g_only_solver = argv[++i];
     else if (!std::strcmp(argv[i], "--repeat") && i + 1 < argc) g_repeat = std::atoi(argv[++i]);
+    else if (!std::strcmp(argv[i], "--profile")) g_profile = true;
     else if (!std::strcmp(argv[i], "--mg-degree") && i + 1 < argc) g_mg_degree = std::atoi(argv[++i]);
     else if (!std::strcmp(argv[i], "--mg-ratio") && i + 1 < argc) g_mg_ratio = std::atof(argv[++i]);
     else if (!std::strcmp(argv[i], "--mg-coarse") && i + 1 < argc) g_mg_coarse = std::atof(argv[++i]);
