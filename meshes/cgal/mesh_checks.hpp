@@ -55,8 +55,10 @@ struct MeshCheck {
   bool bounds_volume() const;
 };
 
-/// Checks `mesh` (see MeshCheck). Self-intersection testing (CGAL box-intersection, O(n log n)
-/// but the slowest part) can be turned off. Never throws on a bad mesh; throws InputError only
+/// Checks `mesh` (see MeshCheck). Self-intersection testing (every pair of faces whose bounding
+/// boxes overlap, found on a uniform grid of face boxes or by CGAL's box intersection for very
+/// uneven meshes, tested with exact predicates; from 20,000 faces on a second thread beside the
+/// other checks, then on both; the slowest part) can be turned off. Never throws on a bad mesh; throws InputError only
 /// if a face index is out of range.
 MeshCheck check_mesh(const TriangleMesh& mesh, bool check_self_intersections = true);
 

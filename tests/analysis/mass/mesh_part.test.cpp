@@ -14,6 +14,7 @@
 #include "analysis/mass/bodies.hpp"
 #include "analysis/mass/mesh_part.hpp"
 #include "meshes/io/read_mesh.hpp"
+#include "meshes/io/write_stl.hpp"
 #include "meshes/primitives/primitives.hpp"
 #include "tests/meshes/test_util.hpp"
 #include "tests/meshes/zip_util.hpp"
@@ -135,4 +136,27 @@ TEST_CASE("mesh_part: the Bolt lower-leg STL, open along 32 seam edges, weighs 4
   oo.units = meshes::LengthUnit::metre;
   oo.object = "Bolt_Lower_Leg_Left_Side";
   CHECK_THAT(r.mp.volume, WithinRel(meshes::check_mesh(meshes::read_mesh(dir + "bolt_lower_leg_left_side.obj", oo).mesh).volume, 1e-3));
+}
+
+TEST_CASE("mesh_file_mass: reading and weighing a binary STL in one call gives what read_mesh + mesh_part_mass give", "[analysis][mass]") {
+  // mesh_file_mass is the function `blue mass FILE` and bench_mass call; it must be that pair.
+  // The sphere has more than 65,536 triangles, so the STL is read in more than one block.
+  const fs::path p = meshes::test::scratch_dir() / "mesh_file_mass_sphere.stl";
+  const meshes::TriangleMesh s = meshes::make_sphere(0.02, 270);
+  REQUIRE(s.triangle_count() > 65536);
+  meshes::write_stl(p, s);
+  MeshPartOptions o;
+  o.density = 1240;
+  const MeshFileMass both = mesh_file_mass(p.string(), {}, o);
+  meshes::MeshFile f = meshes::read_mesh(p.string());
+  const MeshPartResult apart = mesh_part_mass(std::move(f.mesh), p.string(), o);
+  CHECK(both.info.triangles == s.triangle_count());
+  CHECK(both.info.notes == f.info.notes);
+  CHECK(both.part.mp.mass == apart.mp.mass);
+  CHECK(both.part.mp.com == apart.mp.com);
+  CHECK(both.part.mp.inertia_com == apart.mp.inertia_com);
+  CHECK(both.part.check.self_intersections_checked);
+  CHECK_FALSE(both.part.check.self_intersecting);
+  // The 40 mm sphere's polyhedral volume is just under 4/3 pi r^3 (chords inside the sphere).
+  CHECK_THAT(both.part.mp.volume, WithinRel(4.0 / 3.0 * M_PI * 0.02 * 0.02 * 0.02, 1e-3));
 }
