@@ -259,6 +259,8 @@ double max_change(const Eigen::VectorXd& a, const Eigen::VectorXd& b) {
   return a.size() ? (a - b).cwiseAbs().maxCoeff() : 0.0;
 }
 
+}  // namespace
+
 void check_feasible(const Problem& p, const SimpOptions& o) {
   const std::vector<signed char> s = passive_elements(p);
   double solid = 0, active = 0;
@@ -272,8 +274,6 @@ void check_feasible(const Problem& p, const SimpOptions& o) {
     throw InputError("volfrac = " + std::to_string(o.volfrac) + ": the passive solid regions alone fill " +
                      std::to_string(solid / n) + " of the domain; raise volfrac or shrink the non-design regions");
 }
-
-}  // namespace
 
 SimpResult run_simp(const Problem& problem, const SimpOptions& options, const IterationCallback& on_iteration) {
   const Clock::time_point t_start = Clock::now();

@@ -115,6 +115,10 @@ struct SimpResult {
 /// Called after every iteration (progress lines); may be empty.
 using IterationCallback = std::function<void(const IterationRecord&)>;
 
+/// Throws InputError when nothing can be optimized: every element passive, or the passive solid
+/// regions alone above the volume fraction (shared by every solver path).
+void check_feasible(const Problem& p, const SimpOptions& o);
+
 /// Runs the optimization. Throws InputError for a bad problem or options, or when the memory
 /// estimate exceeds the limit (the message gives the estimate); ComputationError if the
 /// analysis breaks down (a non-finite compliance, a failed factorization).

@@ -136,18 +136,7 @@ PetscSimpRun run_simp_petsc(const Problem& problem, const SimpOptions& options, 
 
   // PRE. What run_simp's SimpModel builds, distributed.
   std::vector<signed char> passive_all = passive_elements(problem);
-  {
-    double solid = 0, active = 0;
-    for (signed char v : passive_all) {
-      solid += v > 0;
-      active += v == 0;
-    }
-    const double n = static_cast<double>(passive_all.size());
-    if (active == 0) throw InputError("problem '" + problem.name + "': every element is passive; nothing to optimize");
-    if (solid > options.volfrac * n)
-      throw InputError("volfrac = " + std::to_string(options.volfrac) + ": the passive solid regions alone fill " +
-                       std::to_string(solid / n) + " of the domain; raise volfrac or shrink the non-design regions");
-  }
+  check_feasible(problem, options);
   const double E0 = problem.material.youngs_modulus;
   const double Emin = problem.material.emin_ratio * E0;
   const double penal = options.penal;
