@@ -33,6 +33,15 @@ inline std::uint64_t parse_byte_size(std::string_view s) {
   return v * mult;
 }
 
+/// A byte count as the guards' messages print it: "1.25 GiB".
+inline std::string gib_text(std::uint64_t bytes) {
+  std::ostringstream o;
+  o.setf(std::ios::fixed);
+  o.precision(2);
+  o << static_cast<double>(bytes) / (1024.0 * 1024.0 * 1024.0) << " GiB";
+  return o.str();
+}
+
 /// Bytes the toolkit may allocate in one go (see file comment).
 inline std::uint64_t memory_limit_bytes() {
   std::uint64_t limit = 0;

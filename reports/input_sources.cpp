@@ -199,12 +199,16 @@ void trace_sources(Results& results) {
                   results.provenance.overrides);
 }
 
-std::string source_text(const SourceRef& s) {
-  if (s.path.empty()) return s.kind;
-  std::string t = s.kind + ", " + s.path;
+std::string source_where(const SourceRef& s) {
+  if (s.path.empty()) return "";
+  std::string t = s.path;
   if (s.line > 0) t += " (line " + std::to_string(s.line) + ")";
   if (s.others > 0) t += " or " + std::to_string(s.others) + " other equal value" + (s.others > 1 ? "s" : "");
   return t;
+}
+
+std::string source_text(const SourceRef& s) {
+  return s.path.empty() ? s.kind : s.kind + ", " + source_where(s);
 }
 
 }  // namespace blue::reports

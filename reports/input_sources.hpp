@@ -32,6 +32,9 @@ void trace_sources(Results& results);
 void trace_sources(std::vector<Check>& checks, const std::string& design_text, const std::string& design_file,
                    const std::vector<std::pair<std::string, std::string>>& overrides);
 
+/// Where it is stated, without the kind: "transmission.input_power (line 261)" ("" for computed).
+std::string source_where(const SourceRef& s);
+
 /// One line for a report: "assumed, transmission.internal_shaft.endurance_limit (line 319)",
 /// "paper, requirements.max_operating_torque (line 30)", "computed", "library, silver_steel.yield_strength".
 std::string source_text(const SourceRef& s);

@@ -358,12 +358,7 @@ std::string print_header_css(const Results& r) {
 // is stated; the design comment as the hover text. Print shows only "[kind]".
 std::string source_cell(const SourceRef* s) {
   if (!s) return "<td class=\"src\">-</td>";
-  std::string where;
-  if (!s->path.empty()) {
-    where = s->path;
-    if (s->line > 0) where += " (line " + std::to_string(s->line) + ")";
-    if (s->others > 0) where += " or " + std::to_string(s->others) + " other equal value" + (s->others > 1 ? "s" : "");
-  }
+  const std::string where = reports::source_where(*s);
   std::string kind = s->kind;
   for (char& ch : kind)
     if (ch == ' ') ch = '-';

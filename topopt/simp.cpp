@@ -7,6 +7,7 @@
 #include <memory>
 
 #include "analysis/input_error.hpp"
+#include "analysis/resource_guard.hpp"
 #include "topopt/fe/assembly.hpp"
 #include "topopt/filter/density_filter.hpp"
 #include "topopt/filter/projection.hpp"
@@ -69,12 +70,6 @@ namespace {
 
 using Clock = std::chrono::steady_clock;
 double since(Clock::time_point t0) { return std::chrono::duration<double>(Clock::now() - t0).count(); }
-
-std::string gib(std::uint64_t b) {
-  char s[64];
-  std::snprintf(s, sizeof s, "%.2f GiB", static_cast<double>(b) / (1024.0 * 1024.0 * 1024.0));
-  return s;
-}
 
 // PRE. Everything built once per run (top88's lines before the loop): element matrix, edofMat,
 // loads and supports, filter, solver with its symbolic factorization.
@@ -291,8 +286,8 @@ SimpResult run_simp(const Problem& problem, const SimpOptions& options, const It
   if (limit > 0 && r.memory_estimate_bytes > limit)
     throw InputError("grid " + std::to_string(g.nelx) + " x " + std::to_string(g.nely) +
                      (g.is3d() ? " x " + std::to_string(g.nelz) : std::string()) + " with the " + to_string(kind) +
-                     " solver needs about " + gib(r.memory_estimate_bytes) + " of memory; the limit is " +
-                     gib(limit) + " (80 % of this machine's RAM). Use a coarser grid" +
+                     " solver needs about " + gib_text(r.memory_estimate_bytes) + " of memory; the limit is " +
+                     gib_text(limit) + " (80 % of this machine's RAM). Use a coarser grid" +
                      (g.is3d() && kind == SolverKind::direct ? " or --solver mgcg" : "") + ".");
 
   check_feasible(problem, options);

@@ -12,6 +12,7 @@
 #include <memory>
 
 #include "analysis/input_error.hpp"
+#include "analysis/resource_guard.hpp"
 #include "topopt/fe/assembly.hpp"
 #include "topopt/petsc/memory_estimate.hpp"
 #include "topopt/petsc/petsc_internal.hpp"
@@ -41,12 +42,6 @@ void ensure_petsc() {
 
 using Clock = std::chrono::steady_clock;
 double since(Clock::time_point t0) { return std::chrono::duration<double>(Clock::now() - t0).count(); }
-
-std::string gib(std::uint64_t b) {
-  char s[64];
-  std::snprintf(s, sizeof s, "%.2f GiB", static_cast<double>(b) / (1024.0 * 1024.0 * 1024.0));
-  return s;
-}
 
 double allreduce(double v, MPI_Op op) {
   double out = 0;
@@ -130,7 +125,7 @@ PetscSimpRun run_simp_petsc(const Problem& problem, const SimpOptions& options, 
   if (limit > 0 && run.memory_estimate_per_rank_bytes > limit)
     throw InputError("grid " + std::to_string(g.nelx) + " x " + std::to_string(g.nely) + " x " + std::to_string(g.nelz) +
                      " on " + std::to_string(run.ranks) + " ranks with --solver petsc needs about " +
-                     gib(run.memory_estimate_per_rank_bytes) + " per rank; the limit is " + gib(limit) +
+                     gib_text(run.memory_estimate_per_rank_bytes) + " per rank; the limit is " + gib_text(limit) +
                      " per rank (80 % of this node's RAM over its " + std::to_string(node_ranks) +
                      " ranks). Use more nodes (mpirun -n) or a coarser grid.");
 
