@@ -239,6 +239,8 @@ TEST_CASE("size --per-joint: each joint pair's motor by descent, written into th
   CHECK(r.space.variables[1].paths == std::vector<std::string>{"robot.joints.r_knee.motor", "robot.joints.l_knee.motor"});
   CHECK(r.per_joint_runs >= 3);  // at least one alternative per group, none evaluated twice
   CHECK(r.per_joint_runs <= 3 * 3);
+  // The space is what was enumerated ({50:1, 70:1}); the groups are searched by descent.
+  CHECK(sizing::to_json(r, "")["space"]["candidates"] == 2);
   REQUIRE(r.best);
   const sizing::Confirmation& best = r.confirmations[*r.best];
   CHECK(best.full.passes());

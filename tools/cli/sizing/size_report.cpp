@@ -64,16 +64,23 @@ std::string objective_text(const SearchResult& r) {
   return r.objective == Objective::mass ? "total mass (ties: larger smallest margin)" : "smallest margin, maximised";
 }
 
+// Candidates of the enumeration: the product over its variables (the per-joint groups that
+// --per-joint appends are searched by descent, not enumerated).
+unsigned long long enumerated_size(const SearchResult& r) {
+  const std::size_t k = r.enumerated_variables ? r.enumerated_variables : r.space.variables.size();
+  unsigned long long n = 1;
+  for (std::size_t i = 0; i < k && i < r.space.variables.size(); ++i)
+    n *= r.space.variables[i].values.size();
+  return n;
+}
+
 // The numbers of the run, one line each.
 std::vector<std::string> run_lines(const SearchResult& r) {
   const unsigned long long enumerated = r.screened - r.per_joint_runs;
   const double rate = r.screening_seconds > 0 ? enumerated / r.screening_seconds : 0;
-  unsigned long long size = 1;
-  for (std::size_t i = 0; i < r.enumerated_variables && i < r.space.variables.size(); ++i)
-    size *= r.space.variables[i].values.size();
   std::vector<std::string> lines = {
           "objective: " + objective_text(r),
-          "space: " + std::to_string(size) + " candidates over " + std::to_string(r.enumerated_variables) +
+          "space: " + std::to_string(enumerated_size(r)) + " candidates over " + std::to_string(r.enumerated_variables) +
               " variables",
           "screened: " + std::to_string(enumerated) + " candidates (" + std::to_string(r.outer_runs) +
               " pipeline runs, " + std::to_string(r.passing) + " pass, " + std::to_string(r.errors) + " errors) in " +
@@ -112,7 +119,7 @@ nlohmann::json to_json(const SearchResult& r, const std::string& sized_path) {
                     {"reach", v.reach == Reach::dynamics ? "dynamics" : "transmission"},
                     {"why", v.why}});
   }
-  j["space"] = {{"candidates", r.space.size()}, {"variables", vars}};
+  j["space"] = {{"candidates", enumerated_size(r)}, {"variables", vars}};
   j["screened"] = r.screened;
   j["passing"] = r.passing;
   j["errors"] = r.errors;
