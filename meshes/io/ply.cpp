@@ -3,6 +3,7 @@
 // (format_precheck.cpp); this reads the body element by element, in header order.
 #include <charconv>
 #include <cmath>
+#include <cstdio>
 #include <cstring>
 #include <string>
 #include <string_view>
@@ -14,6 +15,17 @@
 
 namespace blue::meshes::detail {
 namespace {
+
+// A value read from the file, for an error message: whole numbers in full, others in %.6g (a
+// float-typed index may hold anything finite, e.g. 1e300, which no integer type can take).
+std::string number_text(double v) {
+  char s[32];
+  if (std::fabs(v) < 1e15 && v == std::floor(v))
+    std::snprintf(s, sizeof s, "%.0f", v);
+  else
+    std::snprintf(s, sizeof s, "%.6g", v);
+  return s;
+}
 
 // Reads the body's values one at a time, ASCII or binary.
 class Body {
@@ -121,14 +133,15 @@ MeshFile read_ply(const std::string& bytes, const std::string& path, double metr
           continue;
         }
         const double n = body.value(pr.count_kind, pr.count_size, where + " (list count)");
-        if (n < 0 || n > 1e6) body.fail(where, "list count " + std::to_string(n) + " is outside 0..1000000");
+        if (n < 0 || n > 1e6) body.fail(where, "list count " + number_text(n) + " is outside 0..1000000");
+        if (n != std::floor(n)) body.fail(where, "list count " + number_text(n) + " is not a whole number");
         const bool indices = is_face && static_cast<int>(p) == index_list;
         for (int k = 0; k < static_cast<int>(n); ++k) {
           const double v = body.value(pr.kind, pr.size, where + " item " + std::to_string(k));
           if (!indices) continue;
           if (v < 0 || v >= static_cast<double>(nv))
-            body.fail(where, "vertex index " + std::to_string(static_cast<long long>(v)) + " is outside 0.." +
-                                 std::to_string(nv == 0 ? 0 : nv - 1));
+            body.fail(where, "vertex index " + number_text(v) + " is outside 0.." + std::to_string(nv == 0 ? 0 : nv - 1));
+          if (v != std::floor(v)) body.fail(where, "vertex index " + number_text(v) + " is not a whole number");
           poly.push_back(static_cast<int>(v));
         }
       }

@@ -291,6 +291,15 @@ TEST_CASE("PLY: out-of-range indices and bad values are refused naming the face 
   CHECK_THROWS_WITH(read_mesh(write("cnt.ply", t)), Contains("not a whole number"));
 }
 
+TEST_CASE("PLY: a float-typed face index of 1e300 or 1.5 is refused by value (fuzz_mesh found a cast of 1e300 to an integer)", "[meshes][io][fuzz][errors]") {
+  const std::string head =
+      "ply\nformat ascii 1.0\nelement vertex 4\nproperty float x\nproperty float y\nproperty float z\n"
+      "element face 1\nproperty list uchar double vertex_indices\nend_header\n0 0 0\n1 0 0\n0 1 0\n0 0 1\n";
+  CHECK_THROWS_WITH(read_mesh(write("big.ply", head + "3 0 1 1e300\n")), Contains("big.ply: PLY face 0") && Contains("vertex index 1e+300 is outside 0..3"));
+  CHECK_THROWS_WITH(read_mesh(write("half.ply", head + "3 0 1 1.5\n")), Contains("vertex index 1.5 is not a whole number"));
+  CHECK_THROWS_WITH(read_mesh(write("neg.ply", head + "3 0 1 -7\n")), Contains("vertex index -7 is outside 0..3"));
+}
+
 TEST_CASE("OBJ: corner forms v, v/vt, v//vn, v/vt/vn and negative indices read by our own parser", "[meshes][io]") {
   const std::string obj =
       "# tetrahedron\nmtllib x.mtl\nv 0 0 0\nv 1 0 0\nv 0 1 0\nv 0 0 1 0.5 0.5 0.5\nvt 0 0\nvn 0 0 1\nusemtl a\ns off\n"
