@@ -29,7 +29,7 @@
 #include <Eigen/Geometry>
 
 #include "analysis/input_error.hpp"
-#include "meshes/big_vector.hpp"
+#include "analysis/big_vector.hpp"
 
 namespace blue::meshes {
 namespace {

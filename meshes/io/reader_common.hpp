@@ -21,7 +21,7 @@
 #include <vector>
 
 #include "analysis/input_error.hpp"
-#include "meshes/big_vector.hpp"
+#include "analysis/big_vector.hpp"
 #include "meshes/io/read_mesh.hpp"
 
 namespace blue::meshes::detail {

@@ -5,6 +5,7 @@
 //   4. operators, smoother, transfers, V-cycle   5. CG.
 #include "topopt/solver/mgcg_hex8.hpp"
 
+#include "analysis/big_vector.hpp"
 #include "analysis/input_error.hpp"
 #include "topopt/solver/mg/band_cholesky.hpp"
 #include "topopt/solver/mg/common.hpp"
@@ -257,10 +258,10 @@ void run_slabs(const SlabPlan& p, const std::array<int, 3>& n, F&& f) {
 struct Level {
   Grid g;
   std::array<int, 3> fac{1, 1, 1};  // coarsening factors to level + 1
-  std::vector<double> x, b, res, d, t, freemask;
-  std::vector<double> dinv;         // smoother's D^-1: 6 x N, nodal 3x3 blocks (00 11 22 01 12 02)
-  std::vector<float> Af;            // 27-point stencil, [(s*9 + a*3 + b)*N + n] (middle levels)
-  std::vector<double> Ad;
+  BigVector<double> x, b, res, d, t, freemask;
+  BigVector<double> dinv;         // smoother's D^-1: 6 x N, nodal 3x3 blocks (00 11 22 01 12 02)
+  BigVector<float> Af;            // 27-point stencil, [(s*9 + a*3 + b)*N + n] (middle levels)
+  BigVector<double> Ad;
   std::array<Index, 8> off{};       // node offset of internal local node q
   std::array<Index, 27> soff{};     // node offset of stencil slot s = (dj+1) + 3(di+1) + 9(dk+1)
   double lo = 0, hi = 0;            // Chebyshev interval of D^-1 A
@@ -273,8 +274,8 @@ struct Level {
   std::array<std::vector<int>, 3> pc0, pc1, rf;
   std::array<std::vector<double>, 3> pw0, pw1, rw;
   std::array<std::vector<int>, 3> rcount;
-  std::vector<double> tbuf;  // prolongation: coarse columns x 3 x fine rows
-  std::vector<double> rbuf;  // restriction: threads x 3 x fine rows
+  BigVector<double> tbuf;  // prolongation: coarse columns x 3 x fine rows
+  BigVector<double> rbuf;  // restriction: threads x 3 x fine rows
 };
 
 struct MgcgHex8Solver::Impl {
@@ -289,10 +290,10 @@ struct MgcgHex8Solver::Impl {
   std::array<double, 48> KEblock{};   // per local node q: its 3x3 diagonal block (6 entries)
   double fine_lambda_bound = 0;       // lambda_max(D_e^-1 KE) (x 1.001 for rounding)
   std::vector<double> M;             // 8 x 576: P_c^T KE P_c for the children of a level-1 element
-  std::vector<double> Ep;            // element moduli, padded: [(k*ne1 + i)*nejp + j]
-  std::vector<char> elem_fixed;      // same layout: element has a fixed dof
+  BigVector<double> Ep;            // element moduli, padded: [(k*ne1 + i)*nejp + j]
+  BigVector<char> elem_fixed;      // same layout: element has a fixed dof
   std::vector<Index> fixed;          // internal indices d*N + n of fixed dofs
-  std::vector<double> u, p, q, f;    // CG vectors (r = lev[0].b, z = lev[0].x)
+  BigVector<double> u, p, q, f;    // CG vectors (r = lev[0].b, z = lev[0].x)
   SlabPlan fine_plan, top_plan;
 
   // Coarsest level.

@@ -11,6 +11,7 @@
 //     coarse factorisation than they save in CG iterations.
 #include "topopt/solver/mgcg_quad4.hpp"
 
+#include "analysis/big_vector.hpp"
 #include "analysis/input_error.hpp"
 #include "topopt/solver/mg/band_cholesky.hpp"
 #include "topopt/solver/mg/common.hpp"
@@ -161,17 +162,17 @@ namespace {
 struct Level {
   Grid2 g;
   std::array<int, 2> fac{1, 1};       // coarsening factors to level + 1
-  std::vector<double> x, b, res, d, t, freemask;
-  std::vector<double> dinv;           // smoother's D^-1: 3 x N (xx yy xy)
-  std::vector<float> Af;              // 9-point stencil [(s*4 + a*2 + b)*N + n]
-  std::vector<double> Ad;
+  BigVector<double> x, b, res, d, t, freemask;
+  BigVector<double> dinv;           // smoother's D^-1: 3 x N (xx yy xy)
+  BigVector<float> Af;              // 9-point stencil [(s*4 + a*2 + b)*N + n]
+  BigVector<double> Ad;
   std::array<Index, 4> off{};         // node offset of internal local node q
   double lo = 0, hi = 0;              // Chebyshev interval of D^-1 A
   int nchild = 0;                     // children of a coarse element and their 4x4 node weights
   std::array<std::array<int, 2>, 4> child{};
   std::array<double, 4 * 16> W{};
   std::array<mg::AxisTransfer, 2> tr; // prolongation / restriction tables per axis
-  std::vector<double> tbuf;           // transfers to level + 1: coarse columns x 2 x fine rows
+  BigVector<double> tbuf;           // transfers to level + 1: coarse columns x 2 x fine rows
   bool has_stencil() const { return !Af.empty() || !Ad.empty(); }
 };
 }  // namespace
@@ -187,9 +188,9 @@ struct MgcgQuad4Solver::Impl {
   std::array<double, 12> KEblock{};  // per local node q: xx, yy, xy of its diagonal block
   double fine_lambda_bound = 0;
   std::vector<double> M;             // 4 x 64: P_c^T KE P_c for the children of a level-1 element
-  std::vector<double> Ep;            // element moduli at the element's q = 0 node index (N)
-  std::vector<char> elem_fixed;      // same layout: element has a fixed dof
-  std::vector<double> u, p, q, f;    // CG vectors (r = lev[0].b, z = lev[0].x)
+  BigVector<double> Ep;            // element moduli at the element's q = 0 node index (N)
+  BigVector<char> elem_fixed;      // same layout: element has a fixed dof
+  BigVector<double> u, p, q, f;    // CG vectors (r = lev[0].b, z = lev[0].x)
 
   BandOrder border;
   mg::BandCholesky band;

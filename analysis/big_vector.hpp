@@ -1,10 +1,11 @@
 #pragma once
-/// std::vector for the large per-face and per-vertex arrays of meshes/ (checks, readers): a block
-/// of 4 MiB or more is allocated 2 MiB-aligned and marked MADV_HUGEPAGE, so that Linux backs it
-/// with 2 MiB transparent huge pages (THP "madvise" mode, the Debian default) and first touching
-/// it costs one page fault per 2 MiB instead of 512. A fresh process pays every fault of the
-/// memory it touches (a virtual machine pays more); `blue mass` of a 1M-triangle STL touches
-/// about 200 MB. Where THP is off or refused, the block is ordinary memory: only speed differs.
+/// std::vector for large arrays: the per-face and per-vertex arrays of meshes/ (checks, readers)
+/// and the level vectors and stencils of topopt's multigrid solvers. A block of 4 MiB or more is allocated 2 MiB-aligned and marked MADV_HUGEPAGE, so that Linux backs it
+/// with 2 MiB transparent huge pages (THP "madvise" mode, the Debian default): first touching
+/// it costs one page fault per 2 MiB instead of 512, and a stencil sweep over it misses the TLB
+/// far less. A fresh process pays every fault of the memory it touches (a virtual machine pays
+/// more, about 9 us per 4 KiB fault here): `blue mass` of a 1M-triangle STL touches about 200 MB,
+/// a 16M-element 3D SIMP run about 13 GB. Where THP is off or refused, the block is ordinary memory: only speed differs.
 #include <cstddef>
 #include <cstdlib>
 #include <new>
@@ -14,7 +15,7 @@
 #include <sys/mman.h>
 #endif
 
-namespace blue::meshes {
+namespace blue {
 
 template <class T>
 struct HugePageAllocator {
@@ -50,4 +51,4 @@ struct HugePageAllocator {
 template <class T>
 using BigVector = std::vector<T, HugePageAllocator<T>>;
 
-}  // namespace blue::meshes
+}  // namespace blue
