@@ -9,6 +9,8 @@
 #include <cstddef>
 #include <cstdlib>
 #include <new>
+#include <type_traits>
+#include <utility>
 #include <vector>
 
 #if defined(__linux__)
@@ -50,5 +52,32 @@ struct HugePageAllocator {
 /// A std::vector whose large blocks use huge pages (see above).
 template <class T>
 using BigVector = std::vector<T, HugePageAllocator<T>>;
+
+/// The same allocator, except that resize(n) leaves new elements of a trivial type
+/// default-initialised (unwritten), so that the caller can first-touch a large block from
+/// several threads (zero_in_parallel) instead of one thread zeroing, and page-faulting, it all.
+template <class T>
+struct HugePageNoInitAllocator : HugePageAllocator<T> {
+  using value_type = T;
+  template <class U>
+  struct rebind {
+    using other = HugePageNoInitAllocator<U>;
+  };
+  HugePageNoInitAllocator() noexcept = default;
+  template <class U>
+  HugePageNoInitAllocator(const HugePageNoInitAllocator<U>&) noexcept {}
+  template <class U>
+  void construct(U* p) noexcept(std::is_nothrow_default_constructible_v<U>) {
+    ::new (static_cast<void*>(p)) U;
+  }
+  template <class U, class... A>
+  void construct(U* p, A&&... a) {
+    ::new (static_cast<void*>(p)) U(std::forward<A>(a)...);
+  }
+};
+
+/// A BigVector whose resize() does not write the new elements (see HugePageNoInitAllocator).
+template <class T>
+using BigVectorNoInit = std::vector<T, HugePageNoInitAllocator<T>>;
 
 }  // namespace blue

@@ -10,6 +10,7 @@ ElementDofs element_dofs(const Grid& g) {
   const int npe = g.is3d() ? 8 : 4;
   ElementDofs edof(g.element_count(), npe * d);
   const int kmax = g.is3d() ? g.nelz : 1;
+#pragma omp parallel for collapse(2) schedule(static) if (g.element_count() > 200000)
   for (int k = 0; k < kmax; ++k)
     for (int i = 0; i < g.nelx; ++i)
       for (int j = 0; j < g.nely; ++j) {

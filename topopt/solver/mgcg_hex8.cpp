@@ -258,10 +258,10 @@ void run_slabs(const SlabPlan& p, const std::array<int, 3>& n, F&& f) {
 struct Level {
   Grid g;
   std::array<int, 3> fac{1, 1, 1};  // coarsening factors to level + 1
-  BigVector<double> x, b, res, d, t, freemask;
-  BigVector<double> dinv;         // smoother's D^-1: 6 x N, nodal 3x3 blocks (00 11 22 01 12 02)
-  BigVector<float> Af;            // 27-point stencil, [(s*9 + a*3 + b)*N + n] (middle levels)
-  BigVector<double> Ad;
+  BigVectorNoInit<double> x, b, res, d, t, freemask;
+  BigVectorNoInit<double> dinv;   // smoother's D^-1: 6 x N, nodal 3x3 blocks (00 11 22 01 12 02)
+  BigVectorNoInit<float> Af;      // 27-point stencil, [(s*9 + a*3 + b)*N + n] (middle levels)
+  BigVectorNoInit<double> Ad;
   std::array<Index, 8> off{};       // node offset of internal local node q
   std::array<Index, 27> soff{};     // node offset of stencil slot s = (dj+1) + 3(di+1) + 9(dk+1)
   double lo = 0, hi = 0;            // Chebyshev interval of D^-1 A
@@ -274,7 +274,7 @@ struct Level {
   std::array<std::vector<int>, 3> pc0, pc1, rf;
   std::array<std::vector<double>, 3> pw0, pw1, rw;
   std::array<std::vector<int>, 3> rcount;
-  BigVector<double> tbuf;  // prolongation: coarse columns x 3 x fine rows
+  BigVectorNoInit<double> tbuf;  // prolongation: coarse columns x 3 x fine rows
   BigVector<double> rbuf;  // restriction: threads x 3 x fine rows
 };
 
@@ -290,10 +290,10 @@ struct MgcgHex8Solver::Impl {
   std::array<double, 48> KEblock{};   // per local node q: its 3x3 diagonal block (6 entries)
   double fine_lambda_bound = 0;       // lambda_max(D_e^-1 KE) (x 1.001 for rounding)
   std::vector<double> M;             // 8 x 576: P_c^T KE P_c for the children of a level-1 element
-  BigVector<double> Ep;            // element moduli, padded: [(k*ne1 + i)*nejp + j]
-  BigVector<char> elem_fixed;      // same layout: element has a fixed dof
+  BigVectorNoInit<double> Ep;  // element moduli, padded: [(k*ne1 + i)*nejp + j]
+  BigVectorNoInit<char> elem_fixed;  // same layout: element has a fixed dof
   std::vector<Index> fixed;          // internal indices d*N + n of fixed dofs
-  BigVector<double> u, p, q, f;    // CG vectors (r = lev[0].b, z = lev[0].x)
+  BigVectorNoInit<double> u, p, q, f;  // CG vectors (r = lev[0].b, z = lev[0].x)
   SlabPlan fine_plan, top_plan;
 
   // Coarsest level.
@@ -368,6 +368,10 @@ MgcgHex8Solver::Impl::Impl(int nx, int ny, int nz, const Eigen::Matrix<double, 2
     for (int t = 0; t < 6; ++t) KEblock[6 * qn + t] = KE[(3 * qn + ra[t]) * 24 + 3 * qn + rb[t]];
   }
 
+  // Every large array is zeroed by all threads: its first touch (page faults, the kernel's
+  // page clearing) is most of the construction time of a large grid.
+  auto zero = [&](auto& v, Index n) { mg::zero_in_parallel(v, n, threads); };
+
   // Levels.
   const LevelPlan plan = plan_levels({ny, nx, nz}, o);
   nlev = int(plan.ne.size());
@@ -377,17 +381,17 @@ MgcgHex8Solver::Impl::Impl(int nx, int ny, int nz, const Eigen::Matrix<double, 2
     L.g = make_grid(plan.ne[l]);
     const Index n3 = 3 * L.g.N;
     const bool coarsest = l == nlev - 1;
-    L.x.assign(n3, 0.0);
-    L.b.assign(n3, 0.0);
-    L.freemask.assign(n3, 0.0);
+    zero(L.x, n3);
+    zero(L.b, n3);
+    zero(L.freemask, n3);
     if (!coarsest) {
-      L.res.assign(n3, 0.0);
-      L.d.assign(n3, 0.0);
-      L.t.assign(n3, 0.0);
-      L.dinv.assign(6 * L.g.N, 0.0);
+      zero(L.res, n3);
+      zero(L.d, n3);
+      zero(L.t, n3);
+      zero(L.dinv, 6 * L.g.N);
       if (l > 0) {
-        if (o.float_coarse_stencils) L.Af.assign(243 * L.g.N, 0.0f);
-        else L.Ad.assign(243 * L.g.N, 0.0);
+        if (o.float_coarse_stencils) zero(L.Af, 243 * L.g.N);
+        else zero(L.Ad, 243 * L.g.N);
       }
     }
     for (int q = 0; q < 8; ++q)
@@ -418,7 +422,7 @@ MgcgHex8Solver::Impl::Impl(int nx, int ny, int nz, const Eigen::Matrix<double, 2
       F.pw0[a] = std::move(t.pw0); F.pw1[a] = std::move(t.pw1);
       F.rf[a] = std::move(t.rf); F.rw[a] = std::move(t.rw); F.rcount[a] = std::move(t.rcount);
     }
-    F.tbuf.assign(std::size_t(C.g.nn[1]) * C.g.nn[2] * 3 * F.g.nn[0], 0.0);
+    zero(F.tbuf, Index(C.g.nn[1]) * C.g.nn[2] * 3 * F.g.nn[0]);
     F.rbuf.assign(std::size_t(threads) * 3 * F.g.nn[0], 0.0);
   }
 
@@ -426,19 +430,29 @@ MgcgHex8Solver::Impl::Impl(int nx, int ny, int nz, const Eigen::Matrix<double, 2
   Level& L0 = lev[0];
   const Grid& g0 = L0.g;
   const Index n3 = 3 * g0.N;
-  Ep.assign(Index(g0.ne[1]) * g0.ne[2] * g0.nejp, 0.0);
-  elem_fixed.assign(Ep.size(), 0);
-  u.assign(n3, 0.0); p.assign(n3, 0.0); q.assign(n3, 0.0); f.assign(n3, 0.0);
+  const Index ne_padded = Index(g0.ne[1]) * g0.ne[2] * g0.nejp;
+  zero(Ep, ne_padded);
+  zero(elem_fixed, ne_padded);
+  zero(u, n3); zero(p, n3); zero(q, n3); zero(f, n3);
   const Index ny1 = ny + 1, nxy = Index(nx + 1) * (ny + 1);
+  auto internal = [&](int j, int i, int k, int d) { return d * g0.N + g0.node(j, i, k); };
+  auto external = [&](int j, int i, int k, int d) { return 3 * (k * nxy + i * ny1 + j) + d; };
+#ifdef _OPENMP
+#pragma omp parallel for num_threads(threads) schedule(static)
+#endif
   for (int k = 0; k <= nz; ++k)
     for (int i = 0; i <= nx; ++i)
       for (int j = 0; j <= ny; ++j)
-        for (int d = 0; d < 3; ++d) {
-          const Index ext = 3 * (k * nxy + i * ny1 + j) + d;
-          const Index in = d * g0.N + g0.node(j, i, k);
-          if (fixed_dof[ext]) fixed.push_back(in);
-          else L0.freemask[in] = 1.0;
-        }
+        for (int d = 0; d < 3; ++d)
+          if (!fixed_dof[external(j, i, k, d)]) L0.freemask[internal(j, i, k, d)] = 1.0;
+  for (int k = 0; k <= nz; ++k)
+    for (int i = 0; i <= nx; ++i)
+      for (int j = 0; j <= ny; ++j)
+        for (int d = 0; d < 3; ++d)
+          if (fixed_dof[external(j, i, k, d)]) fixed.push_back(internal(j, i, k, d));
+#ifdef _OPENMP
+#pragma omp parallel for num_threads(threads) schedule(static)
+#endif
   for (int k = 0; k < nz; ++k)
     for (int i = 0; i < nx; ++i)
       for (int j = 0; j < ny; ++j) {

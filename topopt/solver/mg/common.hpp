@@ -99,6 +99,21 @@ double parallel_chunks(Index n, int threads, Index min, F&& f) {
   return s;
 }
 
+/// v = n zeros, written by `threads` threads in parallel_chunks' chunks. With an allocator whose
+/// resize() leaves the block unwritten (BigVectorNoInit) this is the first touch of the memory,
+/// so its page faults and the kernel's page clearing are spread over the threads too.
+template <typename V>
+void zero_in_parallel(V& v, Index n, int threads) {
+  v.clear();
+  v.resize(static_cast<std::size_t>(n));
+  using T = typename V::value_type;
+  T* data = v.data();
+  parallel_chunks(n, threads, Index(1) << 16, [&](Index b, Index e) {
+    std::fill(data + b, data + e, T(0));
+    return 0.0;
+  });
+}
+
 /// OpenMP helpers: f(i) for i in [0, n), and sum a[i] b[i], on `threads` threads when n > min.
 template <typename F>
 void parallel_for(Index n, int threads, Index min, F&& f) {
