@@ -179,6 +179,21 @@ TEST_CASE("blue: every exit code (0-4) is stated in --help and in the README", "
     CHECK_THAT(tools_readme, Contains(s));
 }
 
+TEST_CASE("blue belt drive: a diameter of more than 100000 teeth is refused like a tooth count (a 1e10 m pulley "
+          "printed -2147483648 teeth in mesh)",
+          "[tools][cli][belt][errors]") {
+  // XL pitch 5.08 mm: 100000 teeth = 161.7 m pitch diameter.
+  Run r = run_blue({"belt", "drive", "--pitch", "XL", "--diameters", "1e10 m", "2e10 m", "--center", "1e11 m"});
+  CHECK(r.code == 2);
+  CHECK_THAT(r.err, Contains("--diameters D1") && Contains("more than 100000 teeth"));
+  r = run_blue({"belt", "drive", "--pitch", "XL", "--diameters", "30 mm", "170 m", "--center", "400 m"});
+  CHECK(r.code == 2);
+  CHECK_THAT(r.err, Contains("--diameters D2"));
+  r = run_blue({"belt", "drive", "--pitch", "XL", "--teeth", "15", "200000", "--center", "100 m"});
+  CHECK(r.code == 2);
+  CHECK_THAT(r.err, Contains("a tooth count must be a whole number"));
+}
+
 TEST_CASE("blue belt drive: a centre distance or belt at which the pulleys overlap is an input error naming "
           "the least centre distance",
           "[tools][cli][belt][closed-form]") {

@@ -106,6 +106,11 @@ void register_drive(CLI::App& parent, Cli& cli) {
       const double d2 = parse_flag("--diameters", a->diameters[1], units::dim::length);
       require(d1 > 0, "--diameters D1", d1, "m", "must be > 0");
       require(d2 > 0, "--diameters D2", d2, "m", "must be > 0");
+      // The same bound as --teeth: a pitch circle of more than 100000 teeth is not a pulley (and
+      // its teeth in mesh would not fit the count).
+      const double max_d = 100000 * pitch->pitch / kPi;
+      require(d1 <= max_d, "--diameters D1", d1, "m", "is more than 100000 teeth of this pitch");
+      require(d2 <= max_d, "--diameters D2", d2, "m", "is more than 100000 teeth of this pitch");
       const double od1 = d1 - 2 * pitch->pitch_line_offset, od2 = d2 - 2 * pitch->pitch_line_offset;
       if (center > 0) require_no_overlap(a->center, center, od1, od2);
       g = center > 0 ? belt::drive_from_center(d1, d2, od1, od2, center) : belt::drive_from_length(d1, d2, od1, od2, length);
