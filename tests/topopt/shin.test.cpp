@@ -72,6 +72,17 @@ TEST_CASE("shin: a hole outside the domain or an unknown key is refused with fil
   CHECK_THROWS_AS(blue::design::load_design_text(neg, "neg.yaml"), blue::InputError);
 }
 
+TEST_CASE("shin: an element size that gives more than 100000 elements along a side is refused before any cast",
+          "[topopt][shin][errors]") {
+  blue::analysis::ShinSpec s = *blue::test::paper_single_load_design().shin;
+  s.element_size = 1e-303;  // 40 mm / 1e-303 m = 4e301 elements: used to wrap to nelx = 0
+  CHECK_THROWS_WITH(shin_problem(s, false), Contains("elements along the width") &&
+                                                Contains("at most 100000"));
+  s.element_size = 1e-3;
+  s.width = 1e300;
+  CHECK_THROWS_AS(shin_problem(s, false), blue::InputError);
+}
+
 TEST_CASE("shin: the 2D and 3D problems carry 150 N on the lower hole and solid rings around both holes",
           "[topopt][shin]") {
   const blue::analysis::ShinSpec s = *blue::test::paper_single_load_design().shin;

@@ -45,9 +45,18 @@ Problem shin_problem(const analysis::ShinSpec& s, bool three_d, int nelx) {
   double h = three_d ? s.element_size_3d : s.element_size;
   if (nelx > 0) h = s.width / nelx;
   require(std::isfinite(h) && h > 0, "shin element size", h * 1e3, "mm", "must be > 0");
-  const int nx = nelx > 0 ? nelx : static_cast<int>(std::lround(s.width / h));
-  const int ny = static_cast<int>(std::lround(s.length / h));
-  const int nz = three_d ? std::max(1, static_cast<int>(std::lround(s.thickness / h))) : 0;
+  // Elements along one side, checked before the cast (an element size of 1e-300 mm would
+  // otherwise wrap): more than 100000 along a side is far beyond any grid this machine can solve.
+  auto count = [&](double side, const char* what) {
+    const double n = std::round(side / h);
+    if (!(n <= 1e5))
+      throw InputError(fmt("shin grid: element size %.4g mm gives %.4g elements along the ", h * 1e3, side / h) + what +
+                       fmt(" (%.4g mm); at most 100000", side * 1e3));
+    return static_cast<int>(n);
+  };
+  const int nx = nelx > 0 ? nelx : count(s.width, "width");
+  const int ny = count(s.length, "length");
+  const int nz = three_d ? std::max(1, count(s.thickness, "thickness")) : 0;
   p.grid = Grid{nx, ny, nz, h};
   const Eigen::Vector3d ext = p.grid.extent();
   if (std::abs(ext.x() - s.width) > 1e-6 * s.width || std::abs(ext.y() - s.length) > 1e-6 * s.length ||
