@@ -20,12 +20,7 @@ TEST_CASE("simp 3D: cantilever 60x20x4 matches top3d.m (200 iterations, c = 2416
   // drops below tolx: this code (multigrid CG, rtol 1e-8) may stop before 200; the compliance
   // must still agree within 1 %.
   const Problem p = cantilever_problem(60, 20, 4);
-  SimpOptions o;
-  o.volfrac = 0.3;
-  o.penal = 3;
-  o.rmin = 1.5;
-  o.filter = FilterKind::density;  // top3d's only filter
-  o.max_iterations = 200;          // top3d's maxloop
+  SimpOptions o = top3d_simp_options(200);  // top3d's maxloop
   o.solver.kind = SolverKind::automatic;
   const SimpResult r = run_simp(p, o);
   INFO("solver " << r.solver);

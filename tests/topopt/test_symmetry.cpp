@@ -58,12 +58,7 @@ Problem full_mbb(int nelx, int nely) {
 }
 
 SimpOptions top3d_options(int iterations) {
-  SimpOptions o;
-  o.volfrac = 0.3;
-  o.penal = 3;
-  o.rmin = 1.5;
-  o.filter = FilterKind::density;
-  o.max_iterations = iterations;
+  SimpOptions o = top3d_simp_options(iterations);
   o.solver.kind = SolverKind::direct;
   return o;
 }

@@ -2,6 +2,16 @@
 
 namespace blue::topopt {
 
+SimpOptions top3d_simp_options(int max_iterations) {
+  SimpOptions o;
+  o.volfrac = 0.3;
+  o.penal = 3;
+  o.rmin = 1.5;
+  o.filter = FilterKind::density;
+  o.max_iterations = max_iterations;
+  return o;
+}
+
 Problem cantilever_problem(int nelx, int nely, int nelz) {
   Problem p;
   p.name = "cantilever";

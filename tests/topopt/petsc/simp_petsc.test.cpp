@@ -33,17 +33,7 @@ using namespace blue::topopt;
 
 namespace {
 
-// top3d(60,20,4,0.3,3,1.5)'s settings (tests/topopt/simp3d.test.cpp).
-SimpOptions top3d_options(int iterations) {
-  SimpOptions o;
-  o.volfrac = 0.3;
-  o.penal = 3;
-  o.rmin = 1.5;
-  o.filter = FilterKind::density;
-  o.max_iterations = iterations;
-  return o;
-}
-
+// top3d(60,20,4,0.3,3,1.5)'s settings are topopt::top3d_simp_options (tests/topopt/simp3d.test.cpp).
 SimpResult reference(const Problem& p, SimpOptions o) {
   o.solver.kind = SolverKind::mgcg;
   return run_simp(p, o);
@@ -75,7 +65,7 @@ void check_same_density(const SimpResult& ref, const PetscSimpRun& got, double t
 TEST_CASE("petsc: top3d cantilever 60x20x4, 40 iterations, each compliance equals the mgcg backend's to 1e-6",
           "[topopt][petsc][quick]") {
   const Problem p = cantilever_problem(60, 20, 4);
-  const SimpOptions o = top3d_options(40);
+  const SimpOptions o = top3d_simp_options(40);
   const SimpResult ref = reference(p, o);
   SimpOptions op = o;
   const PetscSimpRun run = run_simp_petsc(p, op);
@@ -91,7 +81,7 @@ TEST_CASE("petsc: top3d cantilever 60x20x4, 40 iterations, each compliance equal
 TEST_CASE("petsc: top3d cantilever 60x20x4 to top3d's maxloop 200 stays within top3d's 1 % (c = 2416.66)",
           "[topopt][petsc][paper]") {
   // Reference: top3d.m run in GNU Octave (tests/topopt/simp3d.test.cpp): "It.: 200 Obj.: 2416.661681".
-  const PetscSimpRun run = run_simp_petsc(cantilever_problem(60, 20, 4), top3d_options(200));
+  const PetscSimpRun run = run_simp_petsc(cantilever_problem(60, 20, 4), top3d_simp_options(200));
   CHECK(run.result.iterations >= 120);
   CHECK(run.result.iterations <= 200);
   CHECK_THAT(run.result.compliance, WithinRel(2416.661681, 0.01));
@@ -121,7 +111,7 @@ TEST_CASE("petsc: a symmetric half (cantilever 24x8x4 about z, mirrored filter) 
           "[topopt][petsc][quick]") {
   const Problem half = halve_by_symmetry(cantilever_problem(24, 8, 4), {2});
   REQUIRE(half.grid.mirror[2]);
-  SimpOptions o = top3d_options(15);
+  SimpOptions o = top3d_simp_options(15);
   o.rmin = 2.5;  // neighbours two elements away: the mirror images across the plane count
   const SimpResult ref = reference(half, o);
   const PetscSimpRun run = run_simp_petsc(half, o);
@@ -140,7 +130,7 @@ TEST_CASE("petsc: the sensitivity filter and passive solid/void boxes follow run
   hole.box_min = Eigen::Vector3d(6, 3, 0);
   hole.box_max = Eigen::Vector3d(9, 5, 4);
   p.passive = {solid, hole};
-  SimpOptions o = top3d_options(12);
+  SimpOptions o = top3d_simp_options(12);
   o.filter = FilterKind::sensitivity;
   const SimpResult ref = reference(p, o);
   const PetscSimpRun run = run_simp_petsc(p, o);
@@ -150,22 +140,22 @@ TEST_CASE("petsc: the sensitivity filter and passive solid/void boxes follow run
 
 TEST_CASE("petsc: options the backend does not have are refused with the option named", "[topopt][petsc][quick]") {
   const Problem p = cantilever_problem(8, 4, 2);
-  SimpOptions o = top3d_options(2);
+  SimpOptions o = top3d_simp_options(2);
   o.filter = FilterKind::heaviside;
   CHECK_THROWS_WITH(run_simp_petsc(p, o), Catch::Contains("heaviside"));
-  o = top3d_options(2);
+  o = top3d_simp_options(2);
   o.optimizer = OptimizerKind::mma;
   CHECK_THROWS_WITH(run_simp_petsc(p, o), Catch::Contains("--optimizer mma"));
-  o = top3d_options(2);
+  o = top3d_simp_options(2);
   o.filter = FilterKind::density;
   o.build_direction = "+y";
   CHECK_THROWS_WITH(run_simp_petsc(p, o), Catch::Contains("--build-dir"));
-  CHECK_THROWS_WITH(run_simp_petsc(cantilever_problem(8, 4), top3d_options(2)), Catch::Contains("3D grids only"));
+  CHECK_THROWS_WITH(run_simp_petsc(cantilever_problem(8, 4), top3d_simp_options(2)), Catch::Contains("3D grids only"));
 }
 
 TEST_CASE("petsc: the per-rank memory guard refuses a run above the limit before allocating", "[topopt][petsc][quick]") {
   const Problem p = cantilever_problem(60, 20, 4);
-  SimpOptions o = top3d_options(1);
+  SimpOptions o = top3d_simp_options(1);
   o.memory_limit_bytes = 1024 * 1024;  // 1 MiB: below PETSc's own footprint
   CHECK_THROWS_AS(run_simp_petsc(p, o), blue::InputError);
   CHECK_THROWS_WITH(run_simp_petsc(p, o), Catch::Contains("per rank"));

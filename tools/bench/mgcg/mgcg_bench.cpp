@@ -10,6 +10,7 @@
 // time of the rest of the iteration (sensitivities, filter, OC) [s]; then the peak resident
 // memory (VmHWM of /proc/self/status) next to MgcgHex8Solver::estimate_memory_bytes. --direct
 // also times Eigen's SimplicialLDLT on the first design (small grids only).
+#include "tools/bench/peak_rss.hpp"
 #include "topopt/solver/mgcg_hex8.hpp"
 
 #include "tests/topopt/mgcg/mgcg_test_support.hpp"
@@ -19,7 +20,6 @@
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
-#include <fstream>
 #include <string>
 #include <vector>
 
@@ -30,21 +30,13 @@
 #endif
 
 using namespace blue::topopt;
+using blue::bench::peak_rss_bytes;
 using Clock = std::chrono::steady_clock;
 
 namespace {
 
 double seconds_since(Clock::time_point t0) {
   return std::chrono::duration<double>(Clock::now() - t0).count();
-}
-
-// Peak resident set size [bytes] (VmHWM of /proc/self/status).
-double peak_rss_bytes() {
-  std::ifstream in("/proc/self/status");
-  std::string line;
-  while (std::getline(in, line))
-    if (line.rfind("VmHWM:", 0) == 0) return std::atof(line.c_str() + 6) * 1024.0;
-  return 0;
 }
 
 // CPU time of this process, all threads [s].

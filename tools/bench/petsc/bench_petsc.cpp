@@ -16,24 +16,17 @@
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
-#include <fstream>
 #include <string>
 
+#include "tools/bench/peak_rss.hpp"
 #include "topopt/petsc/simp_petsc.hpp"
 #include "topopt/problems/cantilever.hpp"
 #include "topopt/simp.hpp"
 
 using namespace blue::topopt;
+using blue::bench::peak_rss_bytes;
 
 namespace {
-
-double peak_rss_bytes() {
-  std::ifstream in("/proc/self/status");
-  std::string line;
-  while (std::getline(in, line))
-    if (line.rfind("VmHWM:", 0) == 0) return std::atof(line.c_str() + 6) * 1024.0;
-  return 0;
-}
 
 struct Figures {
   double per_iteration = 0, setup = 0, cg = 0;
@@ -82,12 +75,7 @@ int main(int argc, char** argv) {
   }
   const int rank = petsc_rank(), ranks = petsc_ranks();
   const Problem p = cantilever_problem(nx, ny, nz);
-  SimpOptions o;
-  o.volfrac = 0.3;
-  o.penal = 3;
-  o.rmin = 1.5;
-  o.filter = FilterKind::density;
-  o.max_iterations = iters;
+  SimpOptions o = top3d_simp_options(iters);
   o.tolx = 1e-9;
   o.solver.rtol = rtol;
   const double nel = static_cast<double>(p.grid.element_count());

@@ -15,7 +15,6 @@
 //   --mg-degree K, --mg-ratio Q, --mg-coarse W: multigrid smoother degree, Chebyshev ratio and
 //   coarsest-level work bound (defaults: the solver's)
 // Figures go to stdout as a table; the targets are printed beside them.
-#include <sys/resource.h>
 
 #include <array>
 #include <chrono>
@@ -34,15 +33,12 @@
 #include "topopt/filter/density_filter.hpp"
 #include "topopt/solver/direct_cholesky.hpp"
 #include "topopt/update/oc_update.hpp"
+#include "tools/bench/peak_rss.hpp"
 
 using namespace blue::topopt;
 using Clock = std::chrono::steady_clock;
 
-static double peak_rss_mib() {
-  rusage u{};
-  getrusage(RUSAGE_SELF, &u);
-  return u.ru_maxrss / 1024.0;  // Linux: kB
-}
+static double peak_rss_mib() { return blue::bench::peak_rss_bytes() / 1048576.0; }
 
 // Time of one numeric factorization + solve (direct) or one MG-CG solve at xPhys = volfrac.
 static double one_solve_seconds(const Problem& p, SolverKind kind, int repeats, int* iterations = nullptr) {
@@ -118,12 +114,7 @@ static void run_3d(bool quick) {
   }
   for (const Case& c : cases) {
     const Problem p = cantilever_problem(c.nx, c.ny, c.nz);
-    SimpOptions o;
-    o.volfrac = 0.3;
-    o.penal = 3;
-    o.rmin = 1.5;
-    o.filter = FilterKind::density;
-    o.max_iterations = c.iters;
+    SimpOptions o = top3d_simp_options(c.iters);
     o.solver.kind = c.kind;
     int its = 0;
     double one = NAN;
