@@ -9,4 +9,7 @@ target_sources(blue_analysis PRIVATE
   ${CMAKE_CURRENT_SOURCE_DIR}/simulate.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/motors.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/urdf.cpp
-  ${CMAKE_CURRENT_SOURCE_DIR}/mjcf.cpp)
+  ${CMAKE_CURRENT_SOURCE_DIR}/mjcf.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/tree.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/tree_algorithms.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/chain_tree.cpp)

@@ -13,7 +13,9 @@
 
 #include "analysis/design/design.hpp"
 #include "analysis/dynamics/dcg.hpp"
+#include "analysis/dynamics/chain_tree.hpp"
 #include "analysis/dynamics/mjcf.hpp"
+#include "analysis/dynamics/tree_algorithms.hpp"
 #include "analysis/dynamics/motors.hpp"
 #include "analysis/dynamics/rnea.hpp"
 #include "analysis/mass/bodies.hpp"
@@ -293,6 +295,94 @@ TEST_CASE("mjcf: with the free joint at the stance shin, MuJoCo's joint block of
       }
       CHECK(std::abs(mj.d->qfrc_bias[di] - (data.Cqd[i] + data.G[i])) <= 1e-9);
     }
+  }
+#endif
+}
+
+TEST_CASE("tree: the free-base tree (rooted at the pelvis, and at the stance shin) gives MuJoCo's mass matrix "
+          "(mj_fullM) and bias forces (qfrc_bias) of the exported floating-base MJCF on random states",
+          "[analysis][dynamics][tree][mujoco][tool]") {
+#ifndef BLUE_HAVE_MUJOCO
+  std::cout << "BLUE_TEST_SKIPPED: MuJoCo (libmujoco-dev) was not found when the build was configured\n";
+  return;
+#else
+  // MuJoCo's free joint: qpos = [p_WB, quat_WB (w x y z)], qvel = [ṗ_WB (world), ω_B (body)].
+  // The tree's: v_base = [ω_B, v_B = R_WBᵀ ṗ_WB] (tree.hpp). With ν_tree = T ν_mj, T constant at
+  // the state and Ṫ ν_mj = [0; -ω_B × v_B; 0], MuJoCo's terms are M_mj = Tᵀ M T and
+  // bias_mj = Tᵀ (h + M Ṫ ν_mj).
+  const BlueExport e = blue_export();
+  const Model& model = e.robot.model;
+  const int n = model.nq();
+  for (int root : {3, 0}) {
+    MjcfOptions opt;
+    opt.floating_base = true;
+    opt.root_body = root;
+    Loaded mj;
+    load(mj, model, e.extras, "tree" + std::to_string(root), opt);
+    ChainTreeOptions topt;
+    topt.root = RootJoint::free;
+    topt.root_body = root;
+    topt.base_inertial = e.extras.base_inertial;
+    const TreeModel t = tree_from_chain(model, topt);
+    REQUIRE(mj.m->nv == t.nv());
+    CHECK_THAT(mj_getTotalmass(mj.m), Catch::Matchers::WithinRel(total_mass(t), 1e-14));
+    // MuJoCo's velocity index of tree coordinate k (0..5 base, then the joints by name).
+    std::vector<int> mj_dof(static_cast<std::size_t>(t.nv()));
+    for (int k = 0; k < 6; ++k) mj_dof[k] = k;
+    for (int i = 0; i < n; ++i)
+      mj_dof[6 + i] = mj.m->jnt_dofadr[mj_name2id(mj.m, mjOBJ_JOINT, model.joint_names[i].c_str())];
+    TreeData td(t);
+    std::mt19937 rng(314u + root);
+    std::uniform_real_distribution<double> u(-1.0, 1.0);
+    std::vector<double> Mmj(static_cast<std::size_t>(t.nv() * t.nv()));
+    double worst_M = 0, worst_h = 0;
+    for (int s = 0; s < 8; ++s) {
+      Eigen::VectorXd q(n), qd(n);
+      for (int i = 0; i < n; ++i) {
+        q[i] = std::uniform_real_distribution<double>(model.limit[i].lower, model.limit[i].upper)(rng);
+        qd[i] = 3 * u(rng);
+      }
+      Eigen::Isometry3d X = Eigen::Isometry3d::Identity();
+      X.translation() = Eigen::Vector3d(u(rng), u(rng), 0.5 + u(rng));
+      const Eigen::Quaterniond quat = Eigen::Quaterniond(u(rng), u(rng), u(rng), u(rng)).normalized();
+      X.linear() = quat.toRotationMatrix();
+      const Eigen::Vector3d w_B(3 * u(rng), 3 * u(rng), 3 * u(rng)), pdot_W(u(rng), u(rng), u(rng));
+      // MuJoCo's state.
+      mj_resetData(mj.m, mj.d);
+      set_joints(model, mj, q, qd);
+      for (int k = 0; k < 3; ++k) mj.d->qpos[k] = X.translation()[k], mj.d->qvel[k] = pdot_W[k], mj.d->qvel[3 + k] = w_B[k];
+      mj.d->qpos[3] = quat.w(), mj.d->qpos[4] = quat.x(), mj.d->qpos[5] = quat.y(), mj.d->qpos[6] = quat.z();
+      mj_forward(mj.m, mj.d);
+      mj_fullM(mj.m, Mmj.data(), mj.d->qM);
+      // The tree's state and terms.
+      const Eigen::VectorXd tq = tree_configuration(t, X, q);
+      Eigen::VectorXd tv(t.nv());
+      tv << w_B, X.linear().transpose() * pdot_W, qd;
+      tree_crba(t, td, tq);
+      const Eigen::MatrixXd M = td.M;
+      Eigen::VectorXd extra = Eigen::VectorXd::Zero(t.nv());
+      extra.segment<3>(3) = -w_B.cross(tv.segment<3>(3));
+      const Eigen::VectorXd h = tree_bias(t, td, tq, tv) + M * extra;
+      // T: tree coordinate k from MuJoCo's coordinates.
+      Eigen::MatrixXd T = Eigen::MatrixXd::Zero(t.nv(), t.nv());
+      T.block<3, 3>(0, 3).setIdentity();
+      T.block<3, 3>(3, 0) = X.linear().transpose();
+      for (int i = 0; i < n; ++i) T(6 + i, mj_dof[6 + i]) = 1;
+      const Eigen::MatrixXd M_mj_pred = T.transpose() * M * T;
+      const Eigen::VectorXd h_mj_pred = T.transpose() * h;
+      INFO("root body " << root << ", state " << s);
+      for (int i = 0; i < t.nv(); ++i) {
+        for (int j = 0; j < t.nv(); ++j) {
+          const double dm = std::abs(Mmj[static_cast<std::size_t>(i * t.nv() + j)] - M_mj_pred(i, j));
+          CHECK(dm <= 1e-9);
+          worst_M = std::max(worst_M, dm);
+        }
+        CHECK(std::abs(mj.d->qfrc_bias[i] - h_mj_pred[i]) <= 1e-9);
+        worst_h = std::max(worst_h, std::abs(mj.d->qfrc_bias[i] - h_mj_pred[i]));
+      }
+    }
+    std::cout << "free-base tree rooted at body " << root << " vs MuJoCo " << mj_versionString()
+              << ": max |M| difference " << worst_M << " kg*m^2, max |bias| difference " << worst_h << " N, N*m\n";
   }
 #endif
 }
