@@ -12,4 +12,5 @@ target_sources(blue_analysis PRIVATE
   ${CMAKE_CURRENT_SOURCE_DIR}/mjcf.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/tree.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/tree_algorithms.cpp
-  ${CMAKE_CURRENT_SOURCE_DIR}/chain_tree.cpp)
+  ${CMAKE_CURRENT_SOURCE_DIR}/chain_tree.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/contact.cpp)

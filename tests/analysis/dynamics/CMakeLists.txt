@@ -9,6 +9,7 @@ blue_add_test(NAME test_dynamics
     crba.test.cpp
     stances.test.cpp
     tree.test.cpp
+    contact.test.cpp
   LIBS blue::analysis)
 
 # The MJCF export checked by MuJoCo itself (Debian libmujoco-dev, tools/install-deps.sh). Without
