@@ -361,3 +361,51 @@ printed_parts:
 #     joint: l_hip_flexion
 #     fit: [damping, friction]    # damping, friction, rotor_inertia, torque_constant
 #     apply: true
+
+# The robot as it stands (analysis/dynamics/motion.hpp): a free base at the pelvis, the point feet
+# on a level floor, and motions with phases. The clamped-shin chain of robot: stays the paper's model
+# (its figures and today's motor verdict); these sections give the loads of a robot on its feet.
+contacts:
+  root: C                           # the pelvis (between the two hip-abduction joints) carries the free joint
+  feet:                             # position in the body's link (DH) frame; the point feet at the shin ends (robot.tool)
+    - {name: r_foot, side: right, body: r_shin, position: [0 m, 0 m, 0 m], contact: point, friction: 0.6}    # paper: point feet; the world origin of base_frame is the right foot; assumed: friction of a PLA foot on a hard floor
+    - {name: l_foot, side: left, body: F, position: [shin, 0 m, 0 m], contact: point, friction: 0.6}         # paper: point feet; the tool point; assumed friction as r_foot
+
+mirror:                             # the left/right joint pairs, stated (no name or limit heuristics): q_right = sign * q_left
+  enabled: true                     # the motor verdict checks each pair with the other leg in stance, as the mirror image
+  pairs:                            # assumed: the signs of the DH chain's mirror image (tests/analysis/dynamics/mirror.test.cpp checks them on the tree)
+    - [r_knee, l_knee, -1]
+    - [r_hip_flexion, l_hip_flexion, -1]
+    - [r_hip_abduction, l_hip_abduction, -1]
+
+motions:                            # trajectories: joint_sines stays the clamped model's only: every joint at once, the stance leg's too, is not a motion a point foot balances
+  - name: stand
+    description: standing posture on both point feet, the centre of mass over the line between them
+    source: stand
+    sample_period: 0.1 s
+    phases: [{contacts: both, duration: 1 s}]      # assumed: a static case; any duration gives the same loads
+  - name: stand_right
+    description: standing posture on the right foot alone, balanced (centre of mass over the foot)
+    source: stand
+    sample_period: 0.1 s
+    phases: [{contacts: right, duration: 1 s}]     # assumed: static
+  - name: stand_left
+    description: standing posture on the left foot alone, balanced
+    source: stand
+    sample_period: 0.1 s
+    phases: [{contacts: left, duration: 1 s}]      # assumed: static
+  - name: squat
+    description: knees and hips bend 30 deg and back on both feet (as trajectories squat), the base placed over the feet
+    source: joints
+    phases: [{contacts: both, duration: 4 s}]
+    joints:                         # q = standing + 15 deg (1 - cos(pi t)); assumed depth and period, as trajectories squat
+      r_knee:        {offset: 15 deg,  amplitude: -15 deg, period: 2 s, phase: 90 deg}
+      r_hip_flexion: {offset: -15 deg, amplitude: 15 deg,  period: 2 s, phase: 90 deg}
+      l_hip_flexion: {offset: 15 deg,  amplitude: -15 deg, period: 2 s, phase: 90 deg}
+      l_knee:        {offset: -15 deg, amplitude: 15 deg,  period: 2 s, phase: 90 deg}
+  - name: hip_sweep
+    description: the paper's +-30 deg hip-flexion sweep, standing on the right (stance) leg, balanced
+    source: joints
+    phases: [{contacts: right, duration: 4 s}]
+    joints:
+      l_hip_flexion: {amplitude: 30 deg, period: 2 s}   # paper: 30 to -30 deg; assumed period, as trajectories hip_sweep

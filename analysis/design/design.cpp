@@ -15,7 +15,7 @@ namespace {
 const std::vector<std::string> kSections = {
     "design",   "environment", "materials", "requirements", "transmission", "printed_parts",
     "shin",     "bodies",      "robot",     "motor",        "driver",       "control",
-    "trajectories", "tests"};
+    "trajectories", "tests", "contacts", "mirror", "motions"};
 
 void parse_header(const DesignNode& root, Design& d) {
   const DesignNode h = root.child("design");

@@ -13,4 +13,5 @@ target_sources(blue_analysis PRIVATE
   ${CMAKE_CURRENT_SOURCE_DIR}/tree.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/tree_algorithms.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/chain_tree.cpp
-  ${CMAKE_CURRENT_SOURCE_DIR}/contact.cpp)
+  ${CMAKE_CURRENT_SOURCE_DIR}/contact.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/motion.cpp)

@@ -1,6 +1,8 @@
 #include "analysis/dynamics/spec.hpp"
 
+#include <algorithm>
 #include <cmath>
+#include <filesystem>
 #include <sstream>
 
 #include "analysis/input_error.hpp"
@@ -307,6 +309,186 @@ TrajectoriesSpec parse_trajectories(const DesignNode& t, const RobotSpec& robot)
   return s;
 }
 
+// `contacts:`: the free root body and the feet, each on a body of the chain.
+ContactsSpec parse_contacts(const DesignNode& c, const RobotSpec& robot) {
+  c.expect_keys({"root", "feet"});
+  ContactsSpec s;
+  std::vector<std::string> bodies{robot.base_body};
+  for (const auto& j : robot.joints) bodies.push_back(j.body);
+  auto check_body = [&](const DesignNode& n, const std::string& key, const std::string& name) {
+    if (std::find(bodies.begin(), bodies.end(), name) != bodies.end()) return;
+    const std::string hint = design::nearest(name, bodies);
+    std::string rule = "unknown body '" + name + "'" + (hint.empty() ? "" : "; did you mean '" + hint + "'?") + " (bodies:";
+    for (const auto& b : bodies) rule += " " + b;
+    n.fail(key, rule + ")");
+  };
+  s.root_body = c.string("root");
+  check_body(c, "root", s.root_body);
+  for (const DesignNode& f : c.child("feet").elements()) {
+    f.expect_keys({"name", "side", "body", "position", "rpy", "contact", "friction", "polygon"});
+    FootSpec fs;
+    fs.where = f.where("name");
+    fs.name = f.string("name");
+    for (const auto& prev : s.feet)
+      if (prev.name == fs.name) f.fail("name", "foot '" + fs.name + "' appears twice");
+    fs.side = f.has("side") ? f.choice("side", {"right", "left"}) : "";
+    fs.body = f.string("body");
+    check_body(f, "body", fs.body);
+    fs.position = length3(f, "position");
+    if (f.has("rpy")) {
+      const std::vector<double> r = f.quantity_list("rpy", units::dim::angle, Bound::any);
+      if (r.size() != 3) f.fail("rpy", "must be a list of 3 angles [roll, pitch, yaw]");
+      fs.rpy = Eigen::Vector3d(r[0], r[1], r[2]);
+    }
+    const std::string kind = f.choice("contact", {"point", "flat", "clamped"});
+    fs.kind = kind == "point" ? ContactKind::point : kind == "flat" ? ContactKind::flat : ContactKind::clamped;
+    if (fs.kind != ContactKind::clamped) fs.friction = f.number("friction", Bound::positive);
+    else if (f.has("friction")) f.fail("friction", "a clamped foot carries any force; friction is for point and flat feet");
+    if (fs.kind == ContactKind::flat) {
+      for (const DesignNode& v : f.child("polygon").elements()) {
+        const auto xy = v.elements();
+        if (xy.size() != 2) f.fail("polygon", "each vertex must be [x, y] (two lengths in the sole's plane)");
+        fs.polygon.emplace_back(xy[0].as_quantity(units::dim::length, Bound::any),
+                                xy[1].as_quantity(units::dim::length, Bound::any));
+      }
+      if (fs.polygon.size() < 3) f.fail("polygon", "a flat foot needs a support polygon of at least 3 vertices");
+    } else if (f.has("polygon")) {
+      f.fail("polygon", "only a flat foot has a support polygon");
+    }
+    s.feet.push_back(fs);
+  }
+  if (s.feet.empty()) c.fail("feet", "must list at least one foot");
+  for (const char* side : {"right", "left"}) {
+    int count = 0;
+    for (const auto& f : s.feet) count += f.side == side;
+    if (count > 1) c.fail("feet", std::string("more than one foot on the ") + side + " side");
+  }
+  return s;
+}
+
+// `mirror:`: stated joint pairs [right, left, sign].
+MirrorSpec parse_mirror(const DesignNode& m, const RobotSpec& robot) {
+  m.expect_keys({"enabled", "pairs"});
+  MirrorSpec s;
+  s.where = m.where("enabled");
+  s.enabled = m.boolean_or("enabled", true);
+  std::vector<int> used(robot.joints.size(), 0);
+  if (!m.has("pairs")) return s;
+  const DesignNode pairs = m.child("pairs");
+  for (const DesignNode& p : pairs.elements()) {
+    const auto el = p.elements();
+    if (el.size() != 3) m.fail("pairs", "each pair must be [right_joint, left_joint, sign] with sign +1 or -1");
+    MirrorSpec::Pair pr;
+    pr.right = joint_index(robot, m, "pairs", el[0].as_string());
+    pr.left = joint_index(robot, m, "pairs", el[1].as_string());
+    pr.sign = el[2].as_number();
+    if (pr.sign != 1.0 && pr.sign != -1.0) m.fail("pairs", "the sign of a pair must be +1 or -1, got " + el[2].as_string());
+    if (pr.right == pr.left) m.fail("pairs", "a joint cannot be its own mirror (" + el[0].as_string() + ")");
+    if (used[pr.right]++ || used[pr.left]++)
+      m.fail("pairs", "joint " + el[0].as_string() + " or " + el[1].as_string() + " is in more than one pair");
+    s.pairs.push_back(pr);
+  }
+  return s;
+}
+
+// A phase's `contacts`: both, none, right, left, or a list of foot names.
+PhaseSpec parse_phase(const DesignNode& ph, const ContactsSpec* contacts) {
+  ph.expect_keys({"contacts", "duration"});
+  PhaseSpec p;
+  p.duration = ph.quantity("duration", units::dim::time);
+  if (!contacts) ph.fail("contacts", "a phase names feet, so the design needs a contacts: section with its feet");
+  const DesignNode c = ph.child("contacts");
+  auto foot = [&](const std::string& name) {
+    std::vector<std::string> names;
+    for (std::size_t i = 0; i < contacts->feet.size(); ++i) {
+      if (contacts->feet[i].name == name) return static_cast<int>(i);
+      names.push_back(contacts->feet[i].name);
+    }
+    const std::string hint = design::nearest(name, names);
+    ph.fail("contacts", "unknown foot '" + name + "'" + (hint.empty() ? "" : "; did you mean '" + hint + "'?"));
+  };
+  if (c.is_scalar()) {
+    p.contacts = c.as_string();
+    if (p.contacts == "both") {
+      for (const char* side : {"right", "left"}) {
+        bool found = false;
+        for (std::size_t i = 0; i < contacts->feet.size(); ++i)
+          if (contacts->feet[i].side == side) p.feet.push_back(static_cast<int>(i)), found = true;
+        if (!found) ph.fail("contacts", std::string("'both' needs a foot with side: ") + side);
+      }
+    } else if (p.contacts == "right" || p.contacts == "left") {
+      for (std::size_t i = 0; i < contacts->feet.size(); ++i)
+        if (contacts->feet[i].side == p.contacts) p.feet.push_back(static_cast<int>(i));
+      if (p.feet.empty()) ph.fail("contacts", "'" + p.contacts + "' needs a foot with side: " + p.contacts);
+    } else if (p.contacts != "none") {
+      p.feet.push_back(foot(p.contacts));
+    }
+  } else {
+    for (const DesignNode& n : c.elements()) {
+      p.feet.push_back(foot(n.as_string()));
+      p.contacts += (p.contacts.empty() ? "" : "+") + n.as_string();
+    }
+    if (p.feet.empty()) p.contacts = "none";
+  }
+  return p;
+}
+
+std::vector<MotionSpec> parse_motions(const DesignNode& ms, const RobotSpec& robot, const ContactsSpec* contacts) {
+  std::vector<MotionSpec> out;
+  for (const DesignNode& m : ms.elements()) {
+    m.expect_keys({"name", "description", "source", "phases", "joints", "file", "filter_half_window", "sample_period"});
+    MotionSpec s;
+    s.where = m.where("name");
+    s.name = m.string("name");
+    for (const auto& prev : out)
+      if (prev.name == s.name) m.fail("name", "motion '" + s.name + "' appears twice");
+    s.description = m.string_or("description", "");
+    s.standing = robot.standing;
+    const std::string src = m.choice("source", {"stand", "joints", "csv"});
+    s.source = src == "stand" ? MotionSource::stand : src == "joints" ? MotionSource::joints : MotionSource::csv;
+    s.sample_period = m.quantity_or("sample_period", units::dim::time, 0.01);
+    if (m.has("phases"))
+      for (const DesignNode& ph : m.child("phases").elements()) s.phases.push_back(parse_phase(ph, contacts));
+    if (s.source != MotionSource::csv && s.phases.empty())
+      m.fail("phases", "a " + src + " motion needs its phases (contacts and duration)");
+    if (s.source != MotionSource::csv)
+      for (std::size_t i = 0; i < s.phases.size(); ++i)
+        if (s.phases[i].feet.empty())
+          m.child("phases").at(i).fail("contacts", "a phase without contacts (flight) needs a recorded motion "
+                                                   "(source: csv): a quasi-static base cannot fly");
+    if (s.source == MotionSource::joints) {
+      const DesignNode js = m.child("joints");
+      for (const auto& [name, node] : js.entries()) {
+        node.expect_keys({"offset", "amplitude", "period", "phase"});
+        JointMotion jm;
+        jm.joint = joint_index(robot, js, name, name);
+        jm.offset = node.quantity_or("offset", units::dim::angle, 0.0, Bound::any);
+        jm.amplitude = node.quantity_or("amplitude", units::dim::angle, 0.0, Bound::any);
+        jm.period = node.quantity_or("period", units::dim::time, 1.0);
+        jm.phase = node.quantity_or("phase", units::dim::angle, 0.0, Bound::any);
+        const JointSpec& j = robot.joints[jm.joint];
+        const double c = robot.standing[jm.joint] + jm.offset;
+        if (c + std::abs(jm.amplitude) > j.upper + 1e-12 || c - std::abs(jm.amplitude) < j.lower - 1e-12)
+          js.fail(name, "standing + offset ± amplitude leaves the joint range [lower, upper]");
+        s.joints.push_back(jm);
+      }
+    } else if (m.has("joints")) {
+      m.fail("joints", "only for source: joints");
+    }
+    if (s.source == MotionSource::csv) {
+      namespace fs = std::filesystem;
+      fs::path p(m.string("file"));
+      if (p.is_relative() && !m.file().empty() && m.file().front() != '<') p = fs::path(m.file()).parent_path() / p;
+      s.csv_path = p.string();
+      s.filter_half_window = static_cast<int>(m.integer_or("filter_half_window", 2, 1));
+    } else if (m.has("file")) {
+      m.fail("file", "only for source: csv");
+    }
+    out.push_back(s);
+  }
+  return out;
+}
+
 }  // namespace
 
 DynamicsSpec parse_dynamics(const DesignNode& root, double gravity) {
@@ -318,6 +500,9 @@ DynamicsSpec parse_dynamics(const DesignNode& root, double gravity) {
   s.driver = parse_driver(root.child("driver"));
   s.control = parse_control(root.child("control"));
   s.trajectories = parse_trajectories(root.child("trajectories"), s.robot);
+  if (root.has("contacts")) s.contacts = parse_contacts(root.child("contacts"), s.robot);
+  if (root.has("mirror")) s.mirror = parse_mirror(root.child("mirror"), s.robot);
+  if (root.has("motions")) s.motions = parse_motions(root.child("motions"), s.robot, s.contacts ? &*s.contacts : nullptr);
   return s;
 }
 

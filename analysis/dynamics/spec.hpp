@@ -19,6 +19,7 @@
 
 #include "analysis/design/design_node.hpp"
 #include "analysis/dynamics/actuator.hpp"
+#include "analysis/dynamics/contact.hpp"
 #include "analysis/dynamics/model.hpp"
 
 namespace blue::dynamics {
@@ -106,6 +107,64 @@ struct TrajectoriesSpec {
   std::vector<TrajectorySpec> tracking;  ///< the motor verdict runs every one of these
 };
 
+/// One foot of `contacts.feet`.
+struct FootSpec {
+  std::string name;                  ///< "r_foot"
+  std::string side;                  ///< "right", "left" or "" (for `contacts: right` in a phase)
+  std::string body;                  ///< body name: robot.base_body or a joint's body
+  Eigen::Vector3d position = Eigen::Vector3d::Zero();  ///< contact point in the body's link (DH) frame [m]
+  Eigen::Vector3d rpy = Eigen::Vector3d::Zero();       ///< sole frame orientation in the link frame [rad]
+  ContactKind kind = ContactKind::point;
+  double friction = NAN;             ///< μ [-]
+  std::vector<Eigen::Vector2d> polygon;  ///< flat: support polygon in the sole's x-y plane [m]
+  std::string where;                 ///< file:line of the entry
+};
+
+/// `contacts:`: the floating base and the feet (the robot as it stands).
+struct ContactsSpec {
+  std::string root_body;             ///< body carrying the free joint (BLUE: C, the pelvis)
+  std::vector<FootSpec> feet;
+};
+
+/// `mirror:`: the stated left/right joint pairs and the sign mapping one's angle to the other's
+/// (q_right = sign · q_left for the mirror image), with an on/off switch. Absent: no mirroring.
+struct MirrorSpec {
+  bool enabled = false;
+  struct Pair {
+    int right = -1, left = -1;       ///< joint indices in q order
+    double sign = -1;                ///< +1 or -1
+  };
+  std::vector<Pair> pairs;
+  std::string where;                 ///< file:line of the section
+};
+
+/// One phase of a motion: which feet are on the ground, for how long.
+struct PhaseSpec {
+  std::string contacts;              ///< as written: "both", "right", "left", "none" or foot names
+  std::vector<int> feet;             ///< indices into ContactsSpec::feet in contact
+  double duration = NAN;             ///< [s] > 0
+};
+
+/// Where a motion's joint angles (and base) come from.
+enum class MotionSource {
+  stand,   ///< the standing posture held (robot.standing), base solved
+  joints,  ///< stated joint motions (standing + offset + sinusoid, as trajectories:), base solved
+  csv      ///< recorded: base pose, joint angles and contact flags over time
+};
+
+/// One entry of `motions:`.
+struct MotionSpec {
+  std::string name, description;
+  MotionSource source = MotionSource::stand;
+  std::vector<PhaseSpec> phases;     ///< in time order (csv: from the contact flags when not stated)
+  std::vector<JointMotion> joints;   ///< MotionSource::joints
+  std::string csv_path;              ///< MotionSource::csv, resolved against the design file's folder
+  int filter_half_window = 2;        ///< csv: Savitzky-Golay window 2k+1 samples (quadratic)
+  double sample_period = 0.01;       ///< [s] between output samples (stand, joints)
+  Eigen::VectorXd standing;          ///< (nj) robot.standing [rad]: stand's pose, the joints' centre
+  std::string where;                 ///< file:line of the entry
+};
+
 /// Everything the dynamics stage reads from a design.
 struct DynamicsSpec {
   RobotSpec robot;
@@ -113,6 +172,9 @@ struct DynamicsSpec {
   Driver driver;
   ControlSpec control;
   TrajectoriesSpec trajectories;
+  std::optional<ContactsSpec> contacts;  ///< `contacts:` (absent: only the clamped-shin model)
+  MirrorSpec mirror;                     ///< `mirror:` (absent: disabled)
+  std::vector<MotionSpec> motions;       ///< `motions:`
   double gravity = 9.81;  ///< |g| [m/s²], along -z of W
 };
 

@@ -10,6 +10,7 @@ blue_add_test(NAME test_dynamics
     stances.test.cpp
     tree.test.cpp
     contact.test.cpp
+    motion.test.cpp
   LIBS blue::analysis)
 
 # The MJCF export checked by MuJoCo itself (Debian libmujoco-dev, tools/install-deps.sh). Without

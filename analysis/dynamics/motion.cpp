@@ -1,0 +1,538 @@
+#include "analysis/dynamics/motion.hpp"
+
+#include <Eigen/QR>
+#include <fmt/format.h>
+
+#include <cctype>
+#include <fstream>
+#include <map>
+#include <sstream>
+
+#include "analysis/dynamics/chain_tree.hpp"
+#include "analysis/dynamics/tree_algorithms.hpp"
+#include "analysis/input_error.hpp"
+
+namespace blue::dynamics {
+
+// ---- the robot ----------------------------------------------------------------------------
+
+StandingRobot build_standing_robot(const DynamicsSpec& spec, const Model& chain,
+                                   const std::optional<Inertial>& base_inertial) {
+  if (!spec.contacts)
+    throw InputError("the design has no contacts: section (root body and feet), so the robot cannot stand on its feet");
+  const ContactsSpec& cs = *spec.contacts;
+  // Chain body index of a body name (0 = the base).
+  auto chain_body = [&](const std::string& name) {
+    if (name == chain.base_name) return 0;
+    for (int k = 0; k < chain.nq(); ++k)
+      if (chain.body_names[k] == name) return k + 1;
+    throw InputError("contacts: body '" + name + "' is not a body of the robot");
+  };
+  StandingRobot r;
+  ChainTreeOptions opt;
+  opt.root = RootJoint::free;
+  opt.root_body = chain_body(cs.root_body);
+  opt.base_inertial = base_inertial;
+  opt.reference_q = spec.robot.standing;
+  if (!base_inertial)
+    r.notes.push_back("the base body " + chain.base_name +
+                      " has no mass properties (no bodies: section): it is massless in the floating-base model");
+  r.tree = tree_from_chain(chain, opt);
+  for (const FootSpec& f : cs.feet) {
+    FootContact c;
+    c.name = f.name;
+    const int k = chain_body(f.body);
+    c.body = r.tree.body_index(f.body);
+    Eigen::Isometry3d X_LF = Eigen::Isometry3d::Identity();
+    X_LF.translation() = f.position;
+    X_LF.linear() = (Eigen::AngleAxisd(f.rpy.z(), Eigen::Vector3d::UnitZ()) *
+                     Eigen::AngleAxisd(f.rpy.y(), Eigen::Vector3d::UnitY()) *
+                     Eigen::AngleAxisd(f.rpy.x(), Eigen::Vector3d::UnitX()))
+                        .toRotationMatrix();
+    c.X_BF = r.tree.bodies[c.body].X_BL * X_LF;
+    (void)k;
+    c.kind = f.kind;
+    c.friction = f.friction;
+    c.polygon = f.polygon;
+    r.contacts.feet.push_back(c);
+  }
+  try {
+    validate(r.tree, r.contacts);
+  } catch (const InputError& e) {
+    throw InputError(std::string("contacts: ") + e.what());
+  }
+  return r;
+}
+
+double motion_duration(const MotionSpec& spec) {
+  double t = 0;
+  for (const auto& p : spec.phases) t += p.duration;
+  return t;
+}
+
+namespace {
+
+using spatial::skew;
+
+// ---- joint motions and recorded motions -----------------------------------------------------
+
+// One instant of the whole robot's prescribed motion.
+struct Prescribed {
+  double t = 0;
+  int phase = 0;
+  std::vector<bool> active;
+  Eigen::VectorXd qj, vj, aj;   // joints
+  bool has_base = false;        // csv: base given
+  Eigen::Isometry3d X = Eigen::Isometry3d::Identity();
+  Vector6d vb = Vector6d::Zero(), ab = Vector6d::Zero();
+};
+
+// q = standing + offset + amplitude sin(2π t / T + φ) and its derivatives.
+void joint_motion(const MotionSpec& spec, double t, Eigen::VectorXd& q, Eigen::VectorXd& v, Eigen::VectorXd& a) {
+  q = spec.standing;
+  v = Eigen::VectorXd::Zero(q.size());
+  a = Eigen::VectorXd::Zero(q.size());
+  for (const JointMotion& m : spec.joints) {
+    const double w = 2 * M_PI / m.period, arg = w * t + m.phase;
+    q[m.joint] += m.offset + m.amplitude * std::sin(arg);
+    v[m.joint] += m.amplitude * w * std::cos(arg);
+    a[m.joint] -= m.amplitude * w * w * std::sin(arg);
+  }
+}
+
+std::vector<std::string> split_csv(const std::string& line) {
+  std::vector<std::string> out;
+  std::stringstream ss(line);
+  std::string item;
+  while (std::getline(ss, item, ',')) {
+    const auto b = item.find_first_not_of(" \t\r");
+    const auto e = item.find_last_not_of(" \t\r");
+    out.push_back(b == std::string::npos ? "" : item.substr(b, e - b + 1));
+  }
+  return out;
+}
+
+// Savitzky-Golay: least-squares quadratic over 2k+1 samples (shifted inside the record at its
+// ends); value, first and second derivative at sample i of a uniformly sampled series.
+void savitzky_golay(const std::vector<double>& y, double h, int k, std::vector<double>& val, std::vector<double>& d1,
+                    std::vector<double>& d2) {
+  const int n = static_cast<int>(y.size());
+  val.resize(n), d1.resize(n), d2.resize(n);
+  const int w = std::min(2 * k + 1, n);
+  for (int i = 0; i < n; ++i) {
+    int lo = std::max(0, i - w / 2);
+    lo = std::min(lo, n - w);
+    Eigen::Matrix3d N = Eigen::Matrix3d::Zero();
+    Eigen::Vector3d r = Eigen::Vector3d::Zero();
+    for (int j = lo; j < lo + w; ++j) {
+      const double s = j - i;
+      const Eigen::Vector3d phi(1.0, s, s * s);
+      N += phi * phi.transpose();
+      r += phi * y[j];
+    }
+    const Eigen::Vector3d c = N.ldlt().solve(r);
+    val[i] = c[0], d1[i] = c[1] / h, d2[i] = 2 * c[2] / (h * h);
+  }
+}
+
+// The recorded motion of a CSV file (see motion.hpp).
+std::vector<Prescribed> read_csv_motion(const TreeModel& tree, const ContactSet& contacts, const MotionSpec& spec,
+                                        std::vector<PhaseSpec>& phases) {
+  std::ifstream in(spec.csv_path);
+  if (!in) throw InputError(spec.where + ": motion " + spec.name + ": cannot read the file " + spec.csv_path);
+  std::string line;
+  int line_no = 0;
+  std::vector<std::string> header;
+  while (header.empty() && std::getline(in, line)) {
+    ++line_no;
+    if (line.empty() || line[0] == '#') continue;
+    header = split_csv(line);
+  }
+  auto column = [&](const std::string& name) {
+    for (std::size_t i = 0; i < header.size(); ++i)
+      if (header[i] == name) return static_cast<int>(i);
+    throw InputError(spec.csv_path + ": no column '" + name + "' (a recorded motion needs t_s, base_x_m, base_y_m, "
+                     "base_z_m, base_roll_rad, base_pitch_rad, base_yaw_rad, <joint>_rad and <foot>_contact)");
+  };
+  std::vector<int> cols;
+  for (const char* c : {"t_s", "base_x_m", "base_y_m", "base_z_m", "base_roll_rad", "base_pitch_rad", "base_yaw_rad"})
+    cols.push_back(column(c));
+  for (const auto& j : tree.joint_names) cols.push_back(column(j + "_rad"));
+  for (const auto& f : contacts.feet) cols.push_back(column(f.name + "_contact"));
+  const int nc = static_cast<int>(cols.size()), nj = tree.nj(), nf = static_cast<int>(contacts.feet.size());
+  std::vector<std::vector<double>> data(nc);
+  while (std::getline(in, line)) {
+    ++line_no;
+    if (line.empty() || line[0] == '#') continue;
+    const auto cells = split_csv(line);
+    for (int c = 0; c < nc; ++c) {
+      if (cols[c] >= static_cast<int>(cells.size()))
+        throw InputError(fmt::format("{}:{}: {} cells, the header has {}", spec.csv_path, line_no, cells.size(), header.size()));
+      char* end = nullptr;
+      const double v = std::strtod(cells[cols[c]].c_str(), &end);
+      if (!end || *end != '\0' || cells[cols[c]].empty() || !std::isfinite(v))
+        throw InputError(fmt::format("{}:{}: {} = '{}': must be a finite number", spec.csv_path, line_no,
+                                     header[cols[c]], cells[cols[c]]));
+      data[c].push_back(v);
+    }
+  }
+  const int n = static_cast<int>(data[0].size());
+  if (n < 3) throw InputError(spec.csv_path + ": a recorded motion needs at least 3 samples, got " + std::to_string(n));
+  const double h = (data[0].back() - data[0].front()) / (n - 1);
+  if (!(h > 0)) throw InputError(spec.csv_path + ": t_s must increase");
+  for (int i = 1; i < n; ++i)
+    if (std::abs(data[0][i] - data[0][i - 1] - h) > 1e-6 * h)
+      throw InputError(fmt::format("{}: t_s must be uniformly spaced ({:.6g} s); sample {} is {:.6g} s after the previous",
+                                   spec.csv_path, h, i + 1, data[0][i] - data[0][i - 1]));
+  // Filtered values and derivatives of every channel but time and the flags.
+  std::vector<std::vector<double>> val(6 + nj), d1(6 + nj), d2(6 + nj);
+  for (int c = 0; c < 6 + nj; ++c) savitzky_golay(data[1 + c], h, spec.filter_half_window, val[c], d1[c], d2[c]);
+  std::vector<Prescribed> out(n);
+  for (int i = 0; i < n; ++i) {
+    Prescribed& p = out[i];
+    p.t = data[0][i] - data[0][0];
+    p.has_base = true;
+    const double r = val[3][i], pi = val[4][i], y = val[5][i];
+    const double rd = d1[3][i], pd = d1[4][i], yd = d1[5][i], rdd = d2[3][i], pdd = d2[4][i], ydd = d2[5][i];
+    const Eigen::Matrix3d Rz = Eigen::AngleAxisd(y, Eigen::Vector3d::UnitZ()).toRotationMatrix();
+    const Eigen::Matrix3d Ry = Eigen::AngleAxisd(pi, Eigen::Vector3d::UnitY()).toRotationMatrix();
+    const Eigen::Matrix3d Rx = Eigen::AngleAxisd(r, Eigen::Vector3d::UnitX()).toRotationMatrix();
+    const Eigen::Matrix3d R = Rz * Ry * Rx;
+    // ω_W = ẏ z + ṗ Rz y + ṙ Rz Ry x, and its rate.
+    const Eigen::Vector3d ez = Eigen::Vector3d::UnitZ(), ey1 = Rz * Eigen::Vector3d::UnitY(),
+                          ex2 = Rz * Ry * Eigen::Vector3d::UnitX();
+    const Eigen::Vector3d w1 = yd * ez, w2 = w1 + pd * ey1;
+    const Eigen::Vector3d w = w2 + rd * ex2;
+    const Eigen::Vector3d wd = ydd * ez + pdd * ey1 + pd * w1.cross(ey1) + rdd * ex2 + rd * w2.cross(ex2);
+    const Eigen::Vector3d pdot(d1[0][i], d1[1][i], d1[2][i]), pddot(d2[0][i], d2[1][i], d2[2][i]);
+    p.X.linear() = R;
+    p.X.translation() = Eigen::Vector3d(val[0][i], val[1][i], val[2][i]);
+    p.vb << R.transpose() * w, R.transpose() * pdot;
+    const Eigen::Vector3d wB = R.transpose() * w, vB = R.transpose() * pdot;
+    p.ab << R.transpose() * wd, R.transpose() * pddot - wB.cross(vB);
+    p.qj.resize(nj), p.vj.resize(nj), p.aj.resize(nj);
+    for (int j = 0; j < nj; ++j) p.qj[j] = val[6 + j][i], p.vj[j] = d1[6 + j][i], p.aj[j] = d2[6 + j][i];
+    p.active.resize(nf);
+    for (int f = 0; f < nf; ++f) p.active[f] = data[7 + nj + f][i] > 0.5;
+  }
+  // Phases: the runs of equal contact flags.
+  phases.clear();
+  for (int i = 0; i < n; ++i) {
+    if (i == 0 || out[i].active != out[i - 1].active) {
+      PhaseSpec ph;
+      for (int f = 0; f < nf; ++f)
+        if (out[i].active[f]) ph.feet.push_back(f), ph.contacts += (ph.contacts.empty() ? "" : "+") + contacts.feet[f].name;
+      if (ph.feet.empty()) ph.contacts = "none";
+      ph.duration = 0;
+      phases.push_back(ph);
+    }
+    out[i].phase = static_cast<int>(phases.size()) - 1;
+    if (i > 0) phases.back().duration += h;
+  }
+  return out;
+}
+
+// ---- the quasi-static base ------------------------------------------------------------------
+
+class QuasiStaticBase {
+ public:
+  QuasiStaticBase(const TreeModel& tree, const ContactSet& contacts, const MotionOptions& opt)
+      : t_(tree), c_(contacts), opt_(opt), d_(tree), ground_(contacts.feet.size()), grounded_(contacts.feet.size(), false),
+        J1_(6, tree.nv()), J2_(6, tree.nv()), Jc_(3, tree.nv()), A_(6, tree.nv()) {
+    // Heading: the root axis most horizontal at the reference pose keeps its direction.
+    const Eigen::Matrix3d& R0 = tree.X_W_root.linear();
+    double best = -1;
+    for (int k = 0; k < 3; ++k) {
+      const Eigen::Vector3d h(R0(0, k), R0(1, k), 0.0);
+      if (h.norm() > best) best = h.norm(), axis_ = Eigen::Vector3d::Unit(k), across_ = Eigen::Vector3d::UnitZ().cross(h.normalized());
+    }
+    X_ = tree.X_W_root;
+  }
+
+  // Solves the base at one instant; fills q, v, a; returns the largest slip of an active foot.
+  double solve(Prescribed& p, const std::string& motion) {
+    // Feet that lift lose their ground point; pick the anchor.
+    for (std::size_t f = 0; f < c_.feet.size(); ++f)
+      if (!p.active[f]) grounded_[f] = false;
+    anchor_ = second_ = -1;
+    for (int pass = 0; pass < 2 && anchor_ < 0; ++pass)
+      for (std::size_t f = 0; f < c_.feet.size(); ++f)
+        if (p.active[f] && (contact_rows(c_.feet[f].kind) == 6 || pass == 1) && (anchor_ < 0 || (!grounded_[anchor_] && grounded_[f])))
+          anchor_ = static_cast<int>(f);
+    if (anchor_ < 0) throw ComputationError("motion " + motion + ": a quasi-static phase needs a foot in contact");
+    if (contact_rows(c_.feet[anchor_].kind) == 3)
+      for (std::size_t f = 0; f < c_.feet.size(); ++f)
+        if (p.active[f] && static_cast<int>(f) != anchor_ && second_ < 0) second_ = static_cast<int>(f);
+    if (!grounded_[anchor_]) {
+      tree_forward_kinematics(t_, d_, q_of(p.qj));
+      const Eigen::Isometry3d F = foot_pose(anchor_);
+      ground_[anchor_] = Eigen::Isometry3d::Identity();
+      ground_[anchor_].translation() = Eigen::Vector3d(F.translation().x(), F.translation().y(), 0.0);
+      const Eigen::Vector3d x(F.linear()(0, 0), F.linear()(1, 0), 0.0);
+      const double yaw = x.norm() > 1e-9 ? std::atan2(x.y(), x.x()) : 0.0;
+      ground_[anchor_].linear() = Eigen::AngleAxisd(yaw, Eigen::Vector3d::UnitZ()).toRotationMatrix();
+      grounded_[anchor_] = true;
+    }
+    // Newton on the six base coordinates.
+    Eigen::VectorXd q = q_of(p.qj);
+    Vector6d e;
+    int it = 0;
+    for (;; ++it) {
+      rows(q, e);
+      if (e.cwiseAbs().maxCoeff() <= opt_.position_tolerance) break;
+      if (it >= opt_.max_newton_iterations)
+        throw ComputationError(fmt::format("motion {} at t = {:.4g} s: the quasi-static base did not converge "
+                                           "(equation residual {:.3g} after {} Newton steps)", motion, p.t,
+                                           e.cwiseAbs().maxCoeff(), it));
+      const Vector6d delta = A_.leftCols<6>().completeOrthogonalDecomposition().solve(Vector6d(-e));
+      Eigen::Isometry3d step = Eigen::Isometry3d::Identity();
+      const double ang = delta.head<3>().norm();
+      if (ang > 0) step.linear() = Eigen::AngleAxisd(ang, delta.head<3>() / ang).toRotationMatrix();
+      step.translation() = delta.tail<3>();
+      X_ = X_ * step;
+      X_.linear() = Eigen::Quaterniond(X_.linear()).normalized().toRotationMatrix();
+      q = q_of(p.qj);
+    }
+    // Velocity and acceleration from the same equations differentiated.
+    const Eigen::Matrix<double, 6, 6> Ab = A_.leftCols<6>();
+    const auto cod = Ab.completeOrthogonalDecomposition();
+    Eigen::VectorXd v(t_.nv()), a(t_.nv());
+    v.tail(t_.nj()) = p.vj;
+    v.head<6>() = cod.solve(Vector6d(-A_.rightCols(t_.nj()) * p.vj));
+    tree_velocity_kinematics(t_, d_, q, v);
+    const Vector6d drift = drift_terms(v);
+    a.tail(t_.nj()) = p.aj;
+    a.head<6>() = cod.solve(Vector6d(-A_.rightCols(t_.nj()) * p.aj - drift));
+    p.X = X_;
+    p.vb = v.head<6>();
+    p.ab = a.head<6>();
+    // Feet that just touched keep where they are; the slip of those already down.
+    tree_forward_kinematics(t_, d_, q);
+    double slip = 0;
+    for (std::size_t f = 0; f < c_.feet.size(); ++f) {
+      if (!p.active[f]) continue;
+      const Eigen::Isometry3d F = foot_pose(static_cast<int>(f));
+      if (!grounded_[f]) {
+        ground_[f] = F;
+        ground_[f].translation().z() = 0;
+        grounded_[f] = true;
+      }
+      slip = std::max(slip, (F.translation() - ground_[f].translation()).norm());
+    }
+    return slip;
+  }
+
+ private:
+  Eigen::VectorXd q_of(const Eigen::VectorXd& qj) const { return tree_configuration(t_, X_, qj); }
+  Eigen::Isometry3d foot_pose(int f) const { return d_.X_WB[c_.feet[f].body] * c_.feet[f].X_BF; }
+
+  // The six equations e(q) and their Jacobian A (6 x nv) at q.
+  void rows(const Eigen::VectorXd& q, Vector6d& e) {
+    tree_forward_kinematics(t_, d_, q);
+    const FootContact& fa = c_.feet[anchor_];
+    point_jacobian(t_, d_, fa.body, fa.X_BF.translation(), J1_);
+    const Eigen::Isometry3d F = foot_pose(anchor_);
+    const Eigen::Vector3d& g = ground_[anchor_].translation();
+    e.head<3>() = F.translation() - g;
+    A_.topRows<3>() = J1_.topRows<3>();
+    if (contact_rows(fa.kind) == 6) {
+      // The sole level on its ground pose.
+      const Eigen::AngleAxisd err(F.linear() * ground_[anchor_].linear().transpose());
+      e.tail<3>() = err.angle() * err.axis();
+      A_.bottomRows<3>() = J1_.bottomRows<3>();
+      return;
+    }
+    com_jacobian(t_, d_, Jc_);
+    const Eigen::Vector3d c = tree_center_of_mass(t_, d_);
+    if (second_ >= 0) {
+      const FootContact& fb = c_.feet[second_];
+      point_jacobian(t_, d_, fb.body, fb.X_BF.translation(), J2_);
+      const Eigen::Vector3d p2 = foot_pose(second_).translation();
+      e[3] = p2.z();
+      A_.row(3) = J2_.row(2);
+      const Eigen::Vector3d line(p2.x() - g.x(), p2.y() - g.y(), 0.0);
+      if (line.norm() < 1e-6) throw ComputationError("quasi-static base: the two feet in contact are on one point");
+      normal_ = Eigen::Vector3d::UnitZ().cross(line.normalized());
+      e[4] = normal_.dot(c - g);
+      A_.row(4) = normal_.transpose() * Jc_;
+    } else {
+      e.segment<2>(3) = (c - g).head<2>();
+      A_.middleRows<2>(3) = Jc_.topRows<2>();
+    }
+    // Heading: (R a)·b = 0; its rate ω_W·(R a × b), ω_W = R ω_B.
+    const Eigen::Matrix3d& R = d_.X_WB[0].linear();
+    e[5] = (R * axis_).dot(across_);
+    A_.row(5).setZero();
+    A_.block<1, 3>(5, 0) = ((R * axis_).cross(across_)).transpose() * R;
+  }
+
+  // Ȧ v of the same rows (after tree_velocity_kinematics at the solved q, v).
+  Vector6d drift_terms(const Eigen::VectorXd&) {
+    Vector6d d;
+    const FootContact& fa = c_.feet[anchor_];
+    const Vector6d b1 = point_bias_acceleration(t_, d_, fa.body, fa.X_BF.translation());
+    d.head<3>() = b1.head<3>();
+    if (contact_rows(fa.kind) == 6) {
+      d.tail<3>() = b1.tail<3>();
+      return d;
+    }
+    const Eigen::Vector3d cb = com_bias_acceleration(t_, d_);
+    if (second_ >= 0) {
+      const FootContact& fb = c_.feet[second_];
+      d[3] = point_bias_acceleration(t_, d_, fb.body, fb.X_BF.translation())[2];
+      d[4] = normal_.dot(cb);
+    } else {
+      d.segment<2>(3) = cb.head<2>();
+    }
+    const Eigen::Matrix3d& R = d_.X_WB[0].linear();
+    const Eigen::Vector3d w = R * d_.v[0].head<3>();
+    d[5] = w.dot((w.cross(R * axis_)).cross(across_));
+    return d;
+  }
+
+  const TreeModel& t_;
+  const ContactSet& c_;
+  const MotionOptions& opt_;
+  TreeData d_;
+  std::vector<Eigen::Isometry3d> ground_;
+  std::vector<bool> grounded_;
+  Eigen::Matrix<double, 6, Eigen::Dynamic> J1_, J2_;
+  Eigen::Matrix<double, 3, Eigen::Dynamic> Jc_;
+  Eigen::Matrix<double, 6, Eigen::Dynamic> A_;
+  Eigen::Isometry3d X_;
+  Eigen::Vector3d axis_, across_, normal_ = Eigen::Vector3d::UnitX();
+  int anchor_ = -1, second_ = -1;
+};
+
+// A reason's kind: its text without numbers (to report each kind once).
+std::string reason_key(const std::string& s) {
+  std::string k;
+  for (char ch : s)
+    if (!std::isdigit(static_cast<unsigned char>(ch)) && ch != '.' && ch != '-' && ch != '+' && ch != 'e') k += ch;
+  return k;
+}
+
+}  // namespace
+
+MotionResult solve_motion(const TreeModel& tree, const ContactSet& contacts, const MotionSpec& spec,
+                          const MotionOptions& opt) {
+  if (tree.root != RootJoint::free)
+    throw InputError("motion " + spec.name + ": needs a tree with a free root (the robot as it stands)");
+  validate(tree, contacts);
+  const int nj = tree.nj(), nf = static_cast<int>(contacts.feet.size());
+  for (const auto& ph : spec.phases)
+    for (int f : ph.feet)
+      if (f < 0 || f >= nf) throw InputError("motion " + spec.name + ": a phase names foot " + std::to_string(f) + " of " + std::to_string(nf));
+  MotionResult r;
+  r.name = spec.name;
+  r.description = spec.description;
+  r.joint_names = tree.joint_names;
+  for (const auto& f : contacts.feet) r.foot_names.push_back(f.name), r.foot_kinds.push_back(f.kind);
+  r.total_mass = total_mass(tree);
+  r.gravity = tree.gravity_W.norm();
+  // The prescribed samples.
+  std::vector<Prescribed> prescribed;
+  if (spec.source == MotionSource::csv) {
+    prescribed = read_csv_motion(tree, contacts, spec, r.phases);
+    r.base_rule = fmt::format("recorded (csv {}): base pose and joint angles as logged, derivatives by a "
+                              "Savitzky-Golay quadratic over {} samples",
+                              spec.csv_path, 2 * spec.filter_half_window + 1);
+  } else {
+    if (spec.standing.size() != nj)
+      throw InputError("motion " + spec.name + ": the standing posture has " + std::to_string(spec.standing.size()) +
+                       " joints, the tree " + std::to_string(nj));
+    r.phases = spec.phases;
+    const double T = motion_duration(spec);
+    require(std::isfinite(spec.sample_period) && spec.sample_period > 0, "motions." + spec.name + ".sample_period",
+            spec.sample_period, "s", "must be > 0");
+    const int n = std::max(1, static_cast<int>(std::ceil(T / spec.sample_period - 1e-9)));
+    double start = 0;
+    std::size_t ph = 0;
+    for (int k = 0; k <= n; ++k) {
+      Prescribed p;
+      p.t = std::min(k * spec.sample_period, T);
+      while (ph + 1 < spec.phases.size() && p.t >= start + spec.phases[ph].duration - 1e-12) start += spec.phases[ph++].duration;
+      p.phase = static_cast<int>(ph);
+      p.active.assign(nf, false);
+      for (int f : spec.phases[ph].feet) p.active[f] = true;
+      if (spec.source == MotionSource::stand) {
+        p.qj = spec.standing;
+        p.vj = p.aj = Eigen::VectorXd::Zero(nj);
+      } else {
+        joint_motion(spec, p.t, p.qj, p.vj, p.aj);
+      }
+      prescribed.push_back(p);
+    }
+    r.base_rule = "quasi-static: at each sample the base is placed so the feet in contact stay on their ground points "
+                  "and the centre of mass is vertically over the support (one point foot: over it; two: over the line "
+                  "between them), heading held; its velocity and acceleration from the same equations differentiated";
+  }
+  // Per sample: base (quasi-static), contact inverse dynamics, stops.
+  std::optional<QuasiStaticBase> qs;
+  if (spec.source != MotionSource::csv) qs.emplace(tree, contacts, opt);
+  TreeData d(tree);
+  Eigen::Matrix<double, 3, Eigen::Dynamic> Jc(3, tree.nv());
+  r.peak_tau = Eigen::VectorXd::Zero(nj);
+  r.peak_tau_time.assign(nj, 0.0);
+  r.max_foot_moment.assign(nf, 0.0);
+  r.max_foot_force.assign(nf, 0.0);
+  std::map<std::string, std::size_t> seen;
+  std::vector<bool> stop_seen(nj, false);
+  for (Prescribed& p : prescribed) {
+    MotionSample s;
+    s.t = p.t;
+    s.phase = p.phase;
+    s.active = p.active;
+    if (qs) s.slip = qs->solve(p, spec.name);
+    s.X_W_root = p.X;
+    s.q = tree_configuration(tree, p.X, p.qj);
+    s.v.resize(tree.nv());
+    s.a.resize(tree.nv());
+    s.v << p.vb, p.vj;
+    s.a << p.ab, p.aj;
+    s.contact = contact_inverse_dynamics(tree, d, contacts, s.active, s.q, s.v, s.a, opt.contact);
+    if (s.slip > opt.slip_tolerance) {
+      s.contact.reasons.push_back(fmt::format("a foot in contact slides {:.4g} m from where it touched down", s.slip));
+      s.contact.feasible = false;
+    }
+    tree_velocity_kinematics(tree, d, s.q, s.v);
+    s.com = tree_center_of_mass(tree, d);
+    com_jacobian(tree, d, Jc);
+    s.com_acc = Jc * s.a + com_bias_acceleration(tree, d);
+    // Joint stops.
+    for (int b = 1; b < tree.nb(); ++b) {
+      const int j = tree.dof[b];
+      if (j < 0) continue;
+      const JointLimit& l = tree.bodies[b].limit;
+      const double qj = p.qj[j];
+      const bool low = std::isfinite(l.lower) && qj < l.lower - 1e-9, high = std::isfinite(l.upper) && qj > l.upper + 1e-9;
+      if ((low || high) && !stop_seen[j]) {
+        stop_seen[j] = true;
+        r.stops.push_back(JointStopHit{j, s.t, qj, low ? l.lower : l.upper});
+        s.contact.reasons.push_back(fmt::format("{} at {:.4g} deg passes its stop at {:.4g} deg", tree.joint_names[j],
+                                                qj * 180 / M_PI, (low ? l.lower : l.upper) * 180 / M_PI));
+        s.contact.feasible = false;
+      }
+    }
+    // Summary.
+    r.max_residual = std::max(r.max_residual, s.contact.residual);
+    for (int j = 0; j < nj; ++j)
+      if (std::abs(s.contact.tau[j]) > r.peak_tau[j]) r.peak_tau[j] = std::abs(s.contact.tau[j]), r.peak_tau_time[j] = s.t;
+    for (int f = 0; f < nf; ++f)
+      if (s.active[f]) {
+        r.max_foot_moment[f] = std::max(r.max_foot_moment[f], s.contact.feet[f].moment_W.norm());
+        r.max_foot_force[f] = std::max(r.max_foot_force[f], s.contact.feet[f].force_W.norm());
+      }
+    if (!s.contact.feasible) r.feasible = false;
+    for (const std::string& why : s.contact.reasons) {
+      const std::string key = reason_key(why);
+      if (seen.count(key)) continue;
+      seen[key] = r.reasons.size();
+      r.reasons.push_back(fmt::format("t = {:.4g} s: {}", s.t, why));
+    }
+    r.samples.push_back(std::move(s));
+  }
+  return r;
+}
+
+}  // namespace blue::dynamics
