@@ -184,6 +184,10 @@ std::vector<Prescribed> read_csv_motion(const TreeModel& tree, const ContactSet&
     if (std::abs(data[0][i] - data[0][i - 1] - h) > 1e-6 * h)
       throw InputError(fmt::format("{}: t_s must be uniformly spaced ({:.6g} s); sample {} is {:.6g} s after the previous",
                                    spec.csv_path, h, i + 1, data[0][i] - data[0][i - 1]));
+  // The rpy angles unwrapped (a logger writes yaw in (-π, π]: a step of 2π is not a motion).
+  for (int c = 4; c <= 6; ++c)
+    for (int i = 1; i < n; ++i)
+      data[c][i] -= 2 * M_PI * std::round((data[c][i] - data[c][i - 1]) / (2 * M_PI));
   // Filtered values and derivatives of every channel but time and the flags.
   std::vector<std::vector<double>> val(6 + nj), d1(6 + nj), d2(6 + nj);
   for (int c = 0; c < 6 + nj; ++c) savitzky_golay(data[1 + c], h, spec.filter_half_window, val[c], d1[c], d2[c]);

@@ -22,7 +22,8 @@
 ///   its residual, and is infeasible. A phase without contacts cannot be quasi-static.
 /// - `csv` (recorded): t_s, base_x_m, base_y_m, base_z_m, base_roll_rad, base_pitch_rad,
 ///   base_yaw_rad (the root body's frame in W, URDF rpy: R = Rz(yaw) Ry(pitch) Rx(roll)),
-///   <joint>_rad per joint, <foot>_contact (0/1) per foot; uniform time steps. Derivatives by a
+///   <joint>_rad per joint, <foot>_contact (0/1) per foot; uniform time steps; the rpy angles are
+///   unwrapped (a jump of 2π between samples is taken as a wrap). Derivatives by a
 ///   Savitzky-Golay filter: a least-squares quadratic over 2k+1 samples around each sample (the
 ///   window shifted inside the record at its ends), whose value, slope and curvature give q,
 ///   q̇, q̈; the base twist and its rate from the rpy rates analytically.

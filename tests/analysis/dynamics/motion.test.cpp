@@ -115,3 +115,73 @@ TEST_CASE("motion: BLUE standing on both point feet carries its weight to 1e-9 r
     CHECK(std::abs(p.z()) <= 1e-12);
   }
 }
+
+TEST_CASE("motion: a recorded motion (CSV of base pose, joint angles and contact flags) made from BLUE's hip_sweep "
+          "gives back its joint torques and foot forces through the Savitzky-Golay derivatives",
+          "[analysis][dynamics][motion][csv][second-algorithm]") {
+  // The reference is the quasi-static solution with analytic derivatives; the CSV path only sees
+  // positions every 10 ms and differentiates them (quadratic Savitzky-Golay over 5 samples: the
+  // error on a 2 s sinusoid is O(h² ω⁴ A) ~ 1e-4 of the acceleration), and converts the rpy
+  // rates to the base twist.
+  const Blue& b = blue_robot();
+  const TreeModel& t = b.standing.tree;
+  const MotionResult ref = solve_motion(t, b.standing.contacts, motion(b, "hip_sweep"));
+  namespace fs = std::filesystem;
+  const fs::path path = fs::temp_directory_path() / ("blue-motion-" + std::to_string(::getpid()) + ".csv");
+  {
+    std::ofstream out(path);
+    out << "t_s,base_x_m,base_y_m,base_z_m,base_roll_rad,base_pitch_rad,base_yaw_rad";
+    for (const auto& j : t.joint_names) out << ',' << j << "_rad";
+    for (const auto& f : b.standing.contacts.feet) out << ',' << f.name << "_contact";
+    out << '\n';
+    out.precision(17);
+    for (const MotionSample& s : ref.samples) {
+      const Eigen::Matrix3d R = s.X_W_root.linear();
+      const double roll = std::atan2(R(2, 1), R(2, 2)), pitch = std::asin(-R(2, 0)), yaw = std::atan2(R(1, 0), R(0, 0));
+      out << s.t;
+      for (int k = 0; k < 3; ++k) out << ',' << s.X_W_root.translation()[k];
+      out << ',' << roll << ',' << pitch << ',' << yaw;
+      for (int j = 0; j < t.nj(); ++j) out << ',' << s.q[7 + j];
+      for (bool a : s.active) out << ',' << (a ? 1 : 0);
+      out << '\n';
+    }
+  }
+  MotionSpec csv;
+  csv.name = "recorded";
+  csv.source = MotionSource::csv;
+  csv.csv_path = path.string();
+  const MotionResult rec = solve_motion(t, b.standing.contacts, csv);
+  fs::remove(path);
+  REQUIRE(rec.samples.size() == ref.samples.size());
+  REQUIRE(rec.phases.size() == 1);
+  CHECK(rec.phases[0].contacts == "r_foot");
+  double worst_tau = 0, worst_f = 0;
+  // Away from the record's ends (where the window is one-sided).
+  for (std::size_t k = 3; k + 3 < ref.samples.size(); ++k) {
+    worst_tau = std::max(worst_tau, (rec.samples[k].contact.tau - ref.samples[k].contact.tau).cwiseAbs().maxCoeff());
+    worst_f = std::max(worst_f, (rec.samples[k].contact.feet[0].force_W - ref.samples[k].contact.feet[0].force_W).norm());
+  }
+  std::cout << "recorded hip_sweep vs analytic: max |tau| difference " << worst_tau << " N*m, foot force " << worst_f
+            << " N\n";
+  CHECK(worst_tau <= 1e-3);
+  CHECK(worst_f <= 1e-2);
+  CHECK_THAT(rec.peak_tau[2], Catch::Matchers::WithinRel(ref.peak_tau[2], 1e-3));
+}
+
+TEST_CASE("motion: bad motions are refused with the file, the field and the rule", "[analysis][dynamics][motion][errors]") {
+  const std::string base = design::embedded_design_text();
+  auto load = [&](const std::string& extra_motion) {
+    std::string text = base;
+    const auto at = text.find("motions:");
+    REQUIRE(at != std::string::npos);
+    text.insert(text.find('\n', at) + 1, extra_motion);
+    return design::load_design_text(text, "blue.yaml");
+  };
+  CHECK_THROWS_WITH(load("  - {name: fly, source: stand, phases: [{contacts: none, duration: 1 s}]}\n"),
+                    Catch::Contains("blue.yaml:") && Catch::Contains("flight") && Catch::Contains("source: csv"));
+  CHECK_THROWS_WITH(load("  - {name: hop, source: stand, phases: [{contacts: r_fot, duration: 1 s}]}\n"),
+                    Catch::Contains("unknown foot 'r_fot'") && Catch::Contains("did you mean 'r_foot'"));
+  CHECK_THROWS_WITH(load("  - {name: x, source: joints, phases: [{contacts: both, duration: 1 s}], joints: {r_knee: "
+                         "{amplitude: 200 deg, period: 1 s}}}\n"),
+                    Catch::Contains("leaves the joint range"));
+}
