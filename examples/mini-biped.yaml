@@ -349,3 +349,10 @@ printed_parts:
 #     joint: l_hip_flexion
 #     fit: [damping, friction]    # damping, friction, rotor_inertia, torque_constant
 #     apply: true
+
+mirror:                             # the left/right joint pairs (q_right = sign * q_left), stated: the motor verdict checks each pair with the other leg in stance
+  enabled: true
+  pairs:                            # assumed: the signs of this DH chain's mirror image (as BLUE's: the same chain)
+    - [r_knee, l_knee, -1]
+    - [r_hip_flexion, l_hip_flexion, -1]
+    - [r_hip_abduction, l_hip_abduction, 1]

@@ -376,7 +376,7 @@ mirror:                             # the left/right joint pairs, stated (no nam
   pairs:                            # assumed: the signs of the DH chain's mirror image (tests/analysis/dynamics/mirror.test.cpp checks them on the tree)
     - [r_knee, l_knee, -1]
     - [r_hip_flexion, l_hip_flexion, -1]
-    - [r_hip_abduction, l_hip_abduction, -1]
+    - [r_hip_abduction, l_hip_abduction, 1]      # +1: the mirror image abducts both hips alike (the DH frames of the two abduction joints are not mirror images)
 
 motions:                            # trajectories: joint_sines stays the clamped model's only: every joint at once, the stance leg's too, is not a motion a point foot balances
   - name: stand

@@ -149,37 +149,24 @@ ZeroInputResult run_zero_input(const Model& model, const std::vector<Actuator>& 
 
 Quantity q_(std::string name, double value, std::string unit) { return Quantity{std::move(name), value, std::move(unit)}; }
 
-// The mirror joint of each joint: names r_x / l_x (or right_x / left_x), and the sign that maps
-// one's angle to the other's, from the limits: mirror images ([a, b] and [-b, -a]) give -1,
-// equal ranges +1 (a pair whose limits are neither is not mirrored, with a note).
+// The mirror joint of each joint and the sign that maps one's angle to the other's, as the design
+// states them (`mirror:` pairs [right, left, sign]); none when the design states no map or
+// switches it off (said in the notes). No names or joint limits are guessed from.
 void find_mirror_pairs(const DynamicsSpec& spec, std::vector<int>& counterpart, std::vector<double>& sign,
                        std::vector<std::string>& notes) {
-  const auto& J = spec.robot.joints;
-  const int n = static_cast<int>(J.size());
+  const int n = static_cast<int>(spec.robot.joints.size());
   counterpart.assign(n, -1);
   sign.assign(n, 1.0);
-  auto other = [](const std::string& name) -> std::string {
-    for (const auto& [a, b] : {std::pair<std::string, std::string>{"r_", "l_"}, {"l_", "r_"}, {"right_", "left_"}, {"left_", "right_"}})
-      if (name.rfind(a, 0) == 0) return b + name.substr(a.size());
-    return "";
-  };
-  for (int j = 0; j < n; ++j) {
-    const std::string m = other(J[j].name);
-    if (m.empty()) continue;
-    for (int k = 0; k < n; ++k) {
-      if (J[k].name != m) continue;
-      const double tol = 1e-9;
-      const bool mirrored = std::abs(J[j].lower + J[k].upper) < tol && std::abs(J[j].upper + J[k].lower) < tol;
-      const bool equal = std::abs(J[j].lower - J[k].lower) < tol && std::abs(J[j].upper - J[k].upper) < tol;
-      if (!mirrored && !equal) {
-        if (j < k)
-          notes.push_back(J[j].name + " / " + J[k].name + ": limits neither equal nor mirror images; the pair is not "
-                          "checked with the other leg in stance");
-        break;
-      }
-      counterpart[j] = k;
-      sign[j] = equal ? 1.0 : -1.0;  // equal ranges: the same sign on both sides (e.g. abduction)
-    }
+  if (!spec.mirror.enabled || spec.mirror.pairs.empty()) {
+    notes.push_back(std::string("stance: the design ") +
+                    (spec.mirror.pairs.empty() ? "states no mirror map (mirror: pairs)" : "switches the mirror map off") +
+                    ", so each joint is checked only in its own role with " + spec.robot.base_body + " fixed");
+    return;
+  }
+  for (const MirrorSpec::Pair& p : spec.mirror.pairs) {
+    counterpart[p.right] = p.left;
+    counterpart[p.left] = p.right;
+    sign[p.right] = sign[p.left] = p.sign;
   }
 }
 

@@ -105,8 +105,9 @@ struct MotorVerdict {
 struct VerdictOptions {
   bool run_zero_input = true;
   /// Check each joint with either leg in stance: the model fixes one foot (robot.base_body), so
-  /// the other leg's joints would only ever be swing joints. For a left/right pair of joints
-  /// (`r_x` / `l_x`, or `right_x` / `left_x`) the other stance is the mirror image: the same model
+  /// the other leg's joints would only ever be swing joints. For each left/right pair the design
+  /// states (`mirror: {enabled: true, pairs: [[right, left, sign], ...]}`; no map, or
+  /// `enabled: false`: no mirroring) the other stance is the mirror image: the same model
   /// runs each trajectory with the pair's motions exchanged (and signs mirrored), and a joint's
   /// checks take the worse of its own run and its counterpart's mirrored run. Exact for a
   /// mirror-symmetric robot (said in the notes).

@@ -11,6 +11,8 @@ blue_add_test(NAME test_dynamics
     tree.test.cpp
     contact.test.cpp
     motion.test.cpp
+    mirror.test.cpp
+    impact.test.cpp
   LIBS blue::analysis)
 
 # The MJCF export checked by MuJoCo itself (Debian libmujoco-dev, tools/install-deps.sh). Without
