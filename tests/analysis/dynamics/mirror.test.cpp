@@ -77,3 +77,37 @@ TEST_CASE("mirror: BLUE's stated pairs and signs map each configuration onto its
   }
   CHECK(err <= 1e-12);
 }
+
+TEST_CASE("mirror: examples/mini-biped.yaml's stated pairs map its configurations onto their reflections",
+          "[analysis][dynamics][mirror][closed-form]") {
+  const design::Design d = design::load_design_file(std::string(BLUE_SOURCE_DIR) + "/examples/mini-biped.yaml");
+  const BuiltRobot b = build_robot(d);
+  REQUIRE(d.dynamics->mirror.enabled);
+  CHECK(mirror_error(b.model, d.dynamics->mirror.pairs, 2u) <= 1e-12);
+}
+
+TEST_CASE("mirror: without a stated map (or with enabled: false) the motor verdict mirrors nothing and says so",
+          "[analysis][dynamics][mirror][stances]") {
+  for (const char* edit : {"", "enabled: false"}) {
+    std::string text = design::embedded_design_text();
+    const auto at = text.find("\nmirror:");
+    REQUIRE(at != std::string::npos);
+    const auto end = text.find("\nmotions:", at);
+    if (std::string(edit).empty()) {
+      text.erase(at, end - at);
+    } else {
+      const auto e = text.find("enabled: true", at);
+      text.replace(e, std::string("enabled: true").size(), edit);
+    }
+    const design::Design d = design::load_design_text(text, "blue.yaml");
+    VerdictOptions o;
+    o.run_zero_input = false;
+    const MotorVerdict v = run_motor_verdict(d, nullptr, o);
+    INFO("edit '" << edit << "'");
+    CHECK(v.mirrored_runs.empty());
+    for (int k : v.counterpart) CHECK(k == -1);
+    bool said = false;
+    for (const auto& n : v.notes) said = said || n.find("checked only in its own role") != std::string::npos;
+    CHECK(said);
+  }
+}
