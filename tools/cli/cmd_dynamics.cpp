@@ -6,6 +6,8 @@
 
 #include "analysis/dynamics/dcg.hpp"
 #include "analysis/dynamics/mjcf.hpp"
+#include "analysis/dynamics/motion.hpp"
+#include "analysis/dynamics/motion_json.hpp"
 #include "analysis/dynamics/motors.hpp"
 #include "analysis/dynamics/rnea.hpp"
 #include "analysis/dynamics/urdf.hpp"
@@ -98,6 +100,97 @@ std::string design_help() {
   return "DESIGN is a design file (YAML); without it the embedded BLUE design is used.";
 }
 
+// `blue dynamics motion`: one of the design's motions on the robot as it stands (floating base,
+// the design's feet), or the list of motions.
+CLI::App* register_dynamics_motion(CLI::App* parent, Cli& cli) {
+  auto* sub = parent->add_subcommand("motion", "A motion with phases on the robot as it stands: base, contact forces, "
+                                               "joint torques per sample (floating base, the design's feet)");
+  auto design = std::make_shared<std::string>();
+  auto sets = std::make_shared<std::vector<std::string>>();
+  auto name = std::make_shared<std::string>();
+  auto json = std::make_shared<bool>(false);
+  auto list = std::make_shared<bool>(false);
+  auto fallback = std::make_shared<bool>(false);
+  auto quiet = std::make_shared<bool>(false);
+  sub->add_option("DESIGN", *design, design_help());
+  add_set_option(sub, *sets);
+  sub->add_option("--motion", *name, "Name of the motion (design motions:; --list names them)");
+  sub->add_flag("--list", *list, "List the design's motions with their phases, and exit");
+  sub->add_flag("--json", *json, "Print one JSON document (SI units, world axes, z up) on stdout");
+  sub->add_flag("--fallback-inertia", *fallback, "Use the design's robot.bodies inertials, not the bodies: section");
+  sub->add_flag("--quiet", *quiet, "No progress lines on stderr");
+  sub->footer(
+      "The robot as it stands: a free base at contacts.root, the feet of contacts.feet (point: force only; flat: "
+      "centre of pressure in its polygon; clamped: any wrench). Per sample: the base pose (quasi-static for stated "
+      "joint motions: feet on the ground, centre of mass over the support; as logged for a CSV), the contact "
+      "forces and moments and the joint torques from M a + h = S'tau + J'lambda. A motion its contacts cannot "
+      "carry is infeasible, with its residual (the moment no foot can give) and the reasons.\n"
+      "JSON: {motion, total_mass_kg, gravity_m_s2, feasible, max_residual, samples: [{t_s, phase, contacts: {FOOT: "
+      "{active, force_N, moment_Nm}}, com_m, base: {xyz_m, rpy_rad}, q_rad: {JOINT}, tau_Nm: {JOINT}}], phases, "
+      "peak_tau_Nm, max_foot_moment_Nm, reasons, ...}\n"
+      "Example:\n  blue dynamics motion --list\n  blue dynamics motion --motion stand_right --json\n"
+      "Exit codes: 0 solved (feasible or not: see \"feasible\"), 2 bad input, 3 the base equations did not converge.");
+  sub->callback([=, &cli] {
+    const design::Design d = load_design_with_overrides(*design, *sets);
+    if (!d.dynamics) throw InputError("the design has no robot: section");
+    const auto& motions = d.dynamics->motions;
+    if (*list) {
+      if (*json) {
+        print_json({{"motions", dynamics::motions_list_json(motions)}});
+      } else {
+        if (motions.empty()) std::cout << "the design states no motions (motions:)\n";
+        for (const auto& m : motions) {
+          std::cout << m.name << ":";
+          for (const auto& p : m.phases) std::cout << fmt::format(" [{} {:.4g} s]", p.contacts, p.duration);
+          if (m.phases.empty()) std::cout << " phases from the record's contact flags";
+          std::cout << (m.description.empty() ? "" : "  " + m.description) << '\n';
+        }
+      }
+      cli.exit_code = 0;
+      return;
+    }
+    if (name->empty()) throw InputError("--motion is required (or --list)");
+    const dynamics::MotionSpec* spec = nullptr;
+    std::vector<std::string> names;
+    for (const auto& m : motions) {
+      names.push_back(m.name);
+      if (m.name == *name) spec = &m;
+    }
+    if (!spec) {
+      std::string msg = "--motion = " + *name + ": the design has no such motion";
+      const std::string hint = design::nearest(*name, names);
+      if (!hint.empty()) msg += "; did you mean '" + hint + "'?";
+      msg += " (motions:";
+      for (const auto& n : names) msg += " " + n;
+      throw InputError(msg + ")");
+    }
+    const ExportedRobot r = exported_robot(d, *fallback, *quiet);
+    const dynamics::StandingRobot robot =
+        dynamics::build_standing_robot(*d.dynamics, r.built.model, r.extras.base_inertial);
+    progress(*quiet, "blue: solving motion " + spec->name);
+    const dynamics::MotionResult res = dynamics::solve_motion(robot.tree, robot.contacts, *spec);
+    if (*json) {
+      nlohmann::json j = dynamics::to_json(res);
+      j["notes"] = robot.notes;
+      print_json(j);
+    } else {
+      std::cout << fmt::format("motion {}: {} samples, total mass {:.4g} kg, {}; max residual {:.4g}\n", res.name,
+                               res.samples.size(), res.total_mass, res.feasible ? "feasible" : "INFEASIBLE",
+                               res.max_residual);
+      for (std::size_t k = 0; k < res.joint_names.size(); ++k)
+        std::cout << fmt::format("  {:<18} peak |tau| {:8.4g} N*m at t = {:.4g} s\n", res.joint_names[k],
+                                 res.peak_tau[static_cast<int>(k)], res.peak_tau_time[k]);
+      for (std::size_t f = 0; f < res.foot_names.size(); ++f)
+        std::cout << fmt::format("  {:<18} max |force| {:8.4g} N, max |moment| {:.4g} N*m ({})\n", res.foot_names[f],
+                                 res.max_foot_force[f], res.max_foot_moment[f], dynamics::to_string(res.foot_kinds[f]));
+      for (const auto& why : res.reasons) std::cout << "  infeasible: " << why << '\n';
+      for (const auto& note : robot.notes) std::cout << "  note: " << note << '\n';
+    }
+    cli.exit_code = 0;
+  });
+  return sub;
+}
+
 }  // namespace
 
 void register_dynamics(CLI::App& app, Cli& cli) {
@@ -116,8 +209,7 @@ void register_dynamics(CLI::App& app, Cli& cli) {
     add_set_option(sub, *sets);
     sub->add_option("--q", *q, "Joint angles θ1..θ6 in q order (r_knee, r_hip_flexion, r_hip_abduction, "
                                "l_hip_abduction, l_hip_flexion, l_knee), comma-separated, each with a unit "
-                               "(\"10 deg\") or a bare number in rad")
-        ->required();
+                               "(\"10 deg\") or a bare number in rad; required unless a subcommand (motion) is given");
     sub->add_option("--qd", *qd, "Joint speeds, comma-separated (\"30 deg/s\", \"10 rpm\" or bare rad/s); default 0");
     sub->add_option("--qdd", *qdd, "Joint accelerations for the RNEA torques (\"1 rad/s^2\" or bare rad/s^2)");
     sub->add_flag("--json", *json, "Print one JSON document (SI units) on stdout");
@@ -129,7 +221,10 @@ void register_dynamics(CLI::App& app, Cli& cli) {
         "frames: 4x4 poses of DH frames {0}..{6} and the swing foot in the world frame (stance foot, z up).\n"
         "Example:\n  blue dynamics --q \"10 deg,0,0,0,0,0\" --qd \"0,0,0,0,0,0\" --qdd \"1,0,0,0,0,0\" --json\n"
         "Exit codes: 0 ok, 2 bad input.");
+    CLI::App* motion_cmd = register_dynamics_motion(sub, cli);
     sub->callback([=, &cli] {
+      if (motion_cmd->parsed()) return;  // `blue dynamics motion ...` ran
+      if (q->empty()) throw InputError("--q is required: the joint angles in q order (or a subcommand: motion)");
       const design::Design d = load_design_with_overrides(*design, *sets);
       const auto inertials = extracted_inertials(d, *fallback, *quiet);
       const dynamics::BuiltRobot b = dynamics::build_robot(d, inertials ? &*inertials : nullptr);
