@@ -26,6 +26,7 @@ list(APPEND CMAKE_MODULE_PATH ${PROJECT_SOURCE_DIR}/cmake)
 include(BlueDependencies)
 include(BlueHelpers)
 
+add_subdirectory(core)
 add_subdirectory(meshes)
 add_subdirectory(analysis)
 add_subdirectory(topopt)

@@ -1,8 +1,6 @@
 # blue::analysis — the Design and every physics calculation (belts, shafts, printed-part
 # stresses, mass properties, dynamics and motors). Prints nothing.
 add_library(blue_analysis
-  units.cpp
-  check_result.cpp
   design/design_node.cpp
   design/expression.cpp
   design/overrides.cpp
@@ -20,7 +18,7 @@ configure_file(design/embedded_design.cpp.in ${CMAKE_CURRENT_BINARY_DIR}/embedde
 set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS design/blue.yaml)
 
 target_include_directories(blue_analysis PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(blue_analysis PUBLIC blue::meshes Eigen3::Eigen yaml-cpp nlohmann_json::nlohmann_json fmt::fmt)
+target_link_libraries(blue_analysis PUBLIC blue::core blue::meshes blue::topopt Eigen3::Eigen yaml-cpp nlohmann_json::nlohmann_json fmt::fmt)
 target_compile_features(blue_analysis PUBLIC cxx_std_17)
 blue_warnings(blue_analysis)
 

@@ -5,7 +5,7 @@ add_library(blue_meshes
   mesh.cpp weld.cpp)
 add_library(blue::meshes ALIAS blue_meshes)
 target_include_directories(blue_meshes PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(blue_meshes PUBLIC Eigen3::Eigen)
+target_link_libraries(blue_meshes PUBLIC blue::core Eigen3::Eigen)
 target_compile_features(blue_meshes PUBLIC cxx_std_17)
 blue_warnings(blue_meshes)
 

@@ -9,7 +9,7 @@
 #include <unordered_map>
 #include <vector>
 
-#include "analysis/input_error.hpp"
+#include "core/input_error.hpp"
 
 namespace blue::meshes {
 

@@ -10,7 +10,7 @@
 #include <string>
 #include <vector>
 
-#include "analysis/check_result.hpp"
+#include "core/check_result.hpp"
 #include "analysis/design/sources.hpp"
 
 namespace blue::reports {

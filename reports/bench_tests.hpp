@@ -9,7 +9,7 @@
 #include <string>
 #include <vector>
 
-#include "analysis/check_result.hpp"
+#include "core/check_result.hpp"
 #include "analysis/identify/bench_tests_spec.hpp"
 #include "analysis/identify/fit.hpp"
 

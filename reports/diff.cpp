@@ -10,7 +10,7 @@
 #include <map>
 #include <sstream>
 
-#include "analysis/input_error.hpp"
+#include "core/input_error.hpp"
 #include "reports/svg_plot.hpp"
 #include "reports/views.hpp"
 

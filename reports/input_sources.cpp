@@ -11,7 +11,7 @@
 #include "analysis/design/sources.hpp"
 #include "analysis/dynamics/actuator.hpp"
 #include "analysis/materials/material.hpp"
-#include "analysis/units.hpp"
+#include "core/units.hpp"
 
 namespace blue::reports {
 namespace {

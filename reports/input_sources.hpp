@@ -17,7 +17,7 @@
 /// is then taken as is (a bare tooth count cannot be traced by value alone).
 #include <string>
 
-#include "analysis/check_result.hpp"
+#include "core/check_result.hpp"
 #include "reports/results.hpp"
 
 namespace blue::reports {

@@ -6,8 +6,8 @@
 #include <map>
 #include <sstream>
 
-#include "analysis/atomic_file.hpp"
-#include "analysis/input_error.hpp"
+#include "core/atomic_file.hpp"
+#include "core/input_error.hpp"
 #include "reports/input_sources.hpp"
 #include "reports/review.hpp"
 #include "reports/svg_plot.hpp"

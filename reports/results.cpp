@@ -10,7 +10,7 @@
 #include <set>
 #include <thread>
 
-#include "analysis/input_error.hpp"
+#include "core/input_error.hpp"
 #include "reports/review.hpp"
 #include "reports/views.hpp"
 

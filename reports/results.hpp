@@ -11,7 +11,7 @@
 #include <utility>
 #include <vector>
 
-#include "analysis/check_result.hpp"
+#include "core/check_result.hpp"
 #include "analysis/belt/belt_checks.hpp"
 #include "analysis/dynamics/motors.hpp"
 #include "analysis/mass/bodies.hpp"

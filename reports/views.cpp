@@ -6,7 +6,7 @@
 #include <cstdio>
 #include <filesystem>
 
-#include "analysis/input_error.hpp"
+#include "core/input_error.hpp"
 #include "reports/fit_figure.hpp"
 #include "reports/svg_plot.hpp"
 

@@ -8,6 +8,7 @@ add_library(blue_topopt
   fe/stress.cpp
   filter/density_filter.cpp
   filter/projection.cpp
+  filter/min_member.cpp
   update/oc_update.cpp
   update/mma_nlopt.cpp
   solver/linear_solver.cpp
@@ -16,13 +17,12 @@ add_library(blue_topopt
   symmetry.cpp
   problems/mbb.cpp
   problems/cantilever.cpp
-  problems/shin.cpp
   output/density_image.cpp
   output/history_writer.cpp
   petsc/memory_estimate.cpp)
 add_library(blue::topopt ALIAS blue_topopt)
 target_include_directories(blue_topopt PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(blue_topopt PUBLIC blue::analysis Eigen3::Eigen nlohmann_json::nlohmann_json
+target_link_libraries(blue_topopt PUBLIC blue::core Eigen3::Eigen nlohmann_json::nlohmann_json
                       PRIVATE ${NLOPT_LIBRARIES} Threads::Threads)
 if(TARGET NLopt::nlopt)
   target_link_libraries(blue_topopt PRIVATE NLopt::nlopt)

@@ -6,7 +6,7 @@
 #include <cstdio>
 #include <sstream>
 
-#include "analysis/input_error.hpp"
+#include "core/input_error.hpp"
 #include "topopt/symmetry.hpp"
 
 namespace blue::topopt {

@@ -6,8 +6,8 @@
 #include <cstdio>
 #include <memory>
 
-#include "analysis/input_error.hpp"
-#include "analysis/resource_guard.hpp"
+#include "core/input_error.hpp"
+#include "core/resource_guard.hpp"
 #include "topopt/fe/assembly.hpp"
 #include "topopt/filter/density_filter.hpp"
 #include "topopt/filter/projection.hpp"

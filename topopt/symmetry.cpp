@@ -5,7 +5,7 @@
 #include <cmath>
 #include <cstdio>
 
-#include "analysis/input_error.hpp"
+#include "core/input_error.hpp"
 
 namespace blue::topopt {
 

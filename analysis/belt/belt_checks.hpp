@@ -32,7 +32,7 @@
 
 #include "analysis/belt/belt_drive.hpp"
 #include "analysis/belt/transmission_spec.hpp"
-#include "analysis/check_result.hpp"
+#include "core/check_result.hpp"
 #include "analysis/design/design.hpp"
 #include "analysis/loads/actuator_loads.hpp"
 #include "analysis/shaft/shaft_checks.hpp"

@@ -6,7 +6,7 @@
 #include <sstream>
 
 #include "analysis/design/design_node.hpp"
-#include "analysis/input_error.hpp"
+#include "core/input_error.hpp"
 
 namespace blue::belt {
 namespace {

@@ -5,7 +5,7 @@
 #include <sstream>
 
 #include "analysis/design/yaml_lint.hpp"
-#include "analysis/input_error.hpp"
+#include "core/input_error.hpp"
 
 namespace blue::design {
 

@@ -29,7 +29,7 @@
 #include "analysis/dynamics/spec.hpp"
 #include "analysis/mass/bodies.hpp"
 #include "analysis/identify/bench_tests_spec.hpp"
-#include "analysis/units.hpp"
+#include "core/units.hpp"
 
 namespace blue::design {
 

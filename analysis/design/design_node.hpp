@@ -14,7 +14,8 @@
 #include <vector>
 
 #include "analysis/design/expression.hpp"
-#include "analysis/units.hpp"
+#include "core/text.hpp"
+#include "core/units.hpp"
 
 namespace blue::design {
 
@@ -109,9 +110,8 @@ class DesignNode {
   std::shared_ptr<const Symbols> symbols_;
 };
 
-/// Levenshtein distance, for "did you mean" hints.
-std::size_t edit_distance(const std::string& a, const std::string& b);
-/// The closest of `candidates` to `word` (empty when none is close enough to be a hint).
-std::string nearest(const std::string& word, const std::vector<std::string>& candidates);
+// "Did you mean" hints (core/text.hpp), under the names the design code has always used.
+using blue::edit_distance;
+using blue::nearest;
 
 }  // namespace blue::design

@@ -19,7 +19,7 @@
 #include <string>
 #include <string_view>
 
-#include "analysis/units.hpp"
+#include "core/units.hpp"
 
 namespace blue::design {
 

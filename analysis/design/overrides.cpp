@@ -3,8 +3,8 @@
 #include <cctype>
 
 #include "analysis/design/design_node.hpp"
-#include "analysis/input_error.hpp"
-#include "analysis/text.hpp"
+#include "core/input_error.hpp"
+#include "core/text.hpp"
 
 namespace blue::design {
 namespace {

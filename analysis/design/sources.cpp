@@ -7,8 +7,8 @@
 #include <cctype>
 #include <sstream>
 
-#include "analysis/input_error.hpp"
-#include "analysis/text.hpp"
+#include "core/input_error.hpp"
+#include "core/text.hpp"
 
 namespace blue::design {
 namespace {

@@ -8,7 +8,7 @@
 
 #include "analysis/dynamics/dcg.hpp"
 #include "analysis/dynamics/rnea.hpp"
-#include "analysis/input_error.hpp"
+#include "core/input_error.hpp"
 
 namespace blue::dynamics {
 

@@ -24,7 +24,7 @@
 #include <string>
 #include <vector>
 
-#include "analysis/check_result.hpp"
+#include "core/check_result.hpp"
 #include "analysis/design/design.hpp"
 #include "analysis/dynamics/actuator.hpp"
 #include "analysis/dynamics/model.hpp"

@@ -4,7 +4,7 @@
 
 #include "analysis/dynamics/crba.hpp"
 #include "analysis/dynamics/recursive_kernel.hpp"
-#include "analysis/input_error.hpp"
+#include "core/input_error.hpp"
 
 namespace blue::dynamics {
 

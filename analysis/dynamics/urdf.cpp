@@ -7,8 +7,8 @@
 #include <memory>
 #include <sstream>
 
-#include "analysis/atomic_file.hpp"
-#include "analysis/input_error.hpp"
+#include "core/atomic_file.hpp"
+#include "core/input_error.hpp"
 #include "analysis/mass/bodies.hpp"
 
 namespace blue::dynamics {

@@ -7,7 +7,7 @@
 
 #include "analysis/dynamics/crba.hpp"
 #include "analysis/dynamics/motors.hpp"
-#include "analysis/input_error.hpp"
+#include "core/input_error.hpp"
 
 namespace blue::identify {
 

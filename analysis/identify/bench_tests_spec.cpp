@@ -4,7 +4,7 @@
 #include <algorithm>
 #include <filesystem>
 
-#include "analysis/input_error.hpp"
+#include "core/input_error.hpp"
 
 namespace blue::identify {
 

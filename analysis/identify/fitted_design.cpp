@@ -5,7 +5,7 @@
 #include <vector>
 
 #include "analysis/design/design.hpp"
-#include "analysis/input_error.hpp"
+#include "core/input_error.hpp"
 
 namespace blue::identify {
 

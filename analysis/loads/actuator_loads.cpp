@@ -4,7 +4,7 @@
 #include <cstdio>
 
 #include "analysis/dynamics/motors.hpp"
-#include "analysis/input_error.hpp"
+#include "core/input_error.hpp"
 
 namespace blue::loads {
 

@@ -6,7 +6,7 @@
 
 #include "analysis/dynamics/model.hpp"
 #include "analysis/dynamics/motors.hpp"
-#include "analysis/input_error.hpp"
+#include "core/input_error.hpp"
 
 namespace blue::loads {
 

@@ -7,7 +7,7 @@
 
 #include "analysis/design/design.hpp"
 #include "analysis/design/design_node.hpp"
-#include "analysis/input_error.hpp"
+#include "core/input_error.hpp"
 #include "meshes/io/read_mesh.hpp"
 #include "meshes/primitives/primitives.hpp"
 

@@ -46,7 +46,7 @@
 #include <Eigen/Geometry>
 #include <nlohmann/json.hpp>
 
-#include "analysis/check_result.hpp"
+#include "core/check_result.hpp"
 #include "analysis/mass/mass_properties.hpp"
 #include "analysis/mass/mesh_part.hpp"
 #include "analysis/materials/material.hpp"

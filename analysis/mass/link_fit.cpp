@@ -5,7 +5,7 @@
 #include <cstdio>
 
 #include "analysis/dynamics/spec.hpp"
-#include "analysis/input_error.hpp"
+#include "core/input_error.hpp"
 
 namespace blue::mass {
 namespace {

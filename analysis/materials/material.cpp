@@ -3,7 +3,7 @@
 #include <vector>
 
 #include "analysis/design/design_node.hpp"
-#include "analysis/input_error.hpp"
+#include "core/input_error.hpp"
 
 namespace blue {
 

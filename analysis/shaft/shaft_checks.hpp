@@ -22,7 +22,7 @@
 
 #include <nlohmann/json.hpp>
 
-#include "analysis/check_result.hpp"
+#include "core/check_result.hpp"
 #include "analysis/shaft/marin.hpp"
 #include "analysis/shaft/fatigue.hpp"
 #include "analysis/shaft/shaft_model.hpp"

@@ -4,7 +4,7 @@
 #include <cmath>
 #include <sstream>
 
-#include "analysis/input_error.hpp"
+#include "core/input_error.hpp"
 
 namespace blue::shaft {
 namespace {

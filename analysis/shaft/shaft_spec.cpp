@@ -1,6 +1,6 @@
 #include "analysis/shaft/shaft_spec.hpp"
 
-#include "analysis/input_error.hpp"
+#include "core/input_error.hpp"
 
 namespace blue::shaft {
 

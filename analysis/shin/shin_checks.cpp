@@ -3,7 +3,7 @@
 #include <cmath>
 #include <cstdio>
 
-#include "analysis/input_error.hpp"
+#include "core/input_error.hpp"
 
 namespace blue::analysis {
 

@@ -21,7 +21,7 @@
 #include <string>
 #include <vector>
 
-#include "analysis/check_result.hpp"
+#include "core/check_result.hpp"
 #include "analysis/shin/shin_spec.hpp"
 
 namespace blue::analysis {

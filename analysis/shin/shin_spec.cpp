@@ -4,7 +4,7 @@
 #include <cstdio>
 
 #include "analysis/design/design_node.hpp"
-#include "analysis/input_error.hpp"
+#include "core/input_error.hpp"
 
 namespace blue::analysis {
 

@@ -5,7 +5,7 @@
 /// force generated in the lower hole corresponding to 150 N", and PLA at 90 % infill for the
 /// printed parts. Everything else (domain size, hole positions, ring width, grid, volume
 /// fraction, which face is the "front face") is an assumption marked `# assumed:` in
-/// analysis/design/blue.yaml. topopt/problems/shin.hpp turns a ShinSpec into a 2D or 3D Problem.
+/// analysis/design/blue.yaml. analysis/shin/shin_problem.hpp turns a ShinSpec into a 2D or 3D Problem.
 ///
 /// Geometry: the shin is a plate in its sagittal plane: x across the shin (width), y along it
 /// (length, y = 0 at the foot end), z through the thickness. Holes go through the thickness.
@@ -84,7 +84,7 @@ struct ShinSpec {
   double max_deflection = NAN;
   double nozzle_width = 0.4e-3;  ///< printer nozzle [m] > 0 (assumed: the common 0.4 mm nozzle)
   /// Minimum solid member width [m] >= 0 (`min_member:`; default 2 * nozzle_width). 0 turns the
-  /// control off. Applied by the projection filter (topopt/problems/shin.hpp).
+  /// control off. Applied by the projection filter (analysis/shin/shin_problem.hpp).
   double min_member = NAN;
   /// Build direction for the overhang control: "" (none), or +x|-x|+y|-y (2D and 3D), +z|-z (3D).
   std::string build_direction;

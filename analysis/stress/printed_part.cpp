@@ -1,6 +1,6 @@
 #include "analysis/stress/printed_part.hpp"
 
-#include "analysis/input_error.hpp"
+#include "core/input_error.hpp"
 
 namespace blue::stress {
 namespace {

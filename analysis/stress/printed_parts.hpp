@@ -24,7 +24,7 @@
 
 #include <nlohmann/json.hpp>
 
-#include "analysis/check_result.hpp"
+#include "core/check_result.hpp"
 #include "analysis/design/design_node.hpp"
 #include "analysis/materials/material.hpp"
 #include "analysis/stress/printed_part.hpp"

@@ -28,8 +28,8 @@
 
 #include <Eigen/Geometry>
 
-#include "analysis/input_error.hpp"
-#include "analysis/big_vector.hpp"
+#include "core/input_error.hpp"
+#include "core/big_vector.hpp"
 
 namespace blue::meshes {
 namespace {

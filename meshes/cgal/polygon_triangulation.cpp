@@ -12,7 +12,7 @@
 #include <map>
 #include <string>
 
-#include "analysis/input_error.hpp"
+#include "core/input_error.hpp"
 
 namespace blue::meshes {
 namespace {

@@ -17,7 +17,7 @@
 #include <string>
 #include <string_view>
 
-#include "analysis/input_error.hpp"
+#include "core/input_error.hpp"
 #include "meshes/io/read_mesh.hpp"
 #include "meshes/io/reader_common.hpp"
 

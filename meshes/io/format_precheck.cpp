@@ -11,7 +11,7 @@
 #include <sstream>
 #include <vector>
 
-#include "analysis/input_error.hpp"
+#include "core/input_error.hpp"
 
 namespace blue::meshes::detail {
 namespace {

@@ -13,7 +13,7 @@
 #include <string_view>
 #include <vector>
 
-#include "analysis/input_error.hpp"
+#include "core/input_error.hpp"
 #include "meshes/io/reader_common.hpp"
 #include "meshes/io/read_mesh.hpp"
 

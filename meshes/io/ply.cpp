@@ -9,7 +9,7 @@
 #include <string_view>
 #include <vector>
 
-#include "analysis/input_error.hpp"
+#include "core/input_error.hpp"
 #include "meshes/io/format_precheck.hpp"
 #include "meshes/io/reader_common.hpp"
 

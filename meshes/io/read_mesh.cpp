@@ -15,7 +15,7 @@
 #include <functional>
 #include <sstream>
 
-#include "analysis/input_error.hpp"
+#include "core/input_error.hpp"
 #include "meshes/io/format_precheck.hpp"
 #include "meshes/io/reader_common.hpp"
 

@@ -20,8 +20,8 @@
 #include <string>
 #include <vector>
 
-#include "analysis/input_error.hpp"
-#include "analysis/big_vector.hpp"
+#include "core/input_error.hpp"
+#include "core/big_vector.hpp"
 #include "meshes/io/read_mesh.hpp"
 
 namespace blue::meshes::detail {

@@ -12,8 +12,8 @@
 #include <string>
 #include <vector>
 
-#include "analysis/atomic_file.hpp"
-#include "analysis/input_error.hpp"
+#include "core/atomic_file.hpp"
+#include "core/input_error.hpp"
 
 namespace blue::meshes {
 

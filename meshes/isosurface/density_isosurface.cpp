@@ -10,7 +10,7 @@
 #include <sstream>
 #include <utility>
 
-#include "analysis/input_error.hpp"
+#include "core/input_error.hpp"
 #include "meshes/cgal/mesh_checks.hpp"
 
 

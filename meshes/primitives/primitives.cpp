@@ -6,7 +6,7 @@
 #include <map>
 #include <string>
 
-#include "analysis/input_error.hpp"
+#include "core/input_error.hpp"
 #include "meshes/cgal/polygon_triangulation.hpp"
 
 namespace blue::meshes {

@@ -1,9 +1,9 @@
-#include "analysis/check_result.hpp"
+#include "core/check_result.hpp"
 
 #include <catch2/catch.hpp>
 #include <cmath>
 
-#include "analysis/input_error.hpp"
+#include "core/input_error.hpp"
 
 using Catch::Matchers::WithinRel;
 

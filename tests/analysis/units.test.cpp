@@ -1,9 +1,9 @@
-#include "analysis/units.hpp"
+#include "core/units.hpp"
 
 #include <catch2/catch.hpp>
 #include <cmath>
 
-#include "analysis/input_error.hpp"
+#include "core/input_error.hpp"
 
 using Catch::Matchers::Contains;
 using Catch::Matchers::WithinRel;

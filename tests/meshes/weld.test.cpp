@@ -5,7 +5,7 @@
 #include <cmath>
 #include <vector>
 
-#include "analysis/input_error.hpp"
+#include "core/input_error.hpp"
 #include "meshes/cgal/mesh_checks.hpp"
 #include "meshes/primitives/primitives.hpp"
 #include "meshes/weld.hpp"

@@ -4,7 +4,7 @@
 
 #include <catch2/catch.hpp>
 
-#include "analysis/input_error.hpp"
+#include "core/input_error.hpp"
 
 using namespace blue;
 using namespace blue::reports;

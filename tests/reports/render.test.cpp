@@ -9,7 +9,7 @@
 #include <fstream>
 #include <sstream>
 
-#include "analysis/input_error.hpp"
+#include "core/input_error.hpp"
 
 using namespace blue;
 using namespace blue::reports;

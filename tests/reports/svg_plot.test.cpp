@@ -6,7 +6,7 @@
 #include <regex>
 #include <string>
 
-#include "analysis/input_error.hpp"
+#include "core/input_error.hpp"
 
 using namespace blue::reports::svg;
 using Catch::Matchers::WithinAbs;

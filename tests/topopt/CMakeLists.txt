@@ -1,7 +1,7 @@
 # tests/topopt: test executables of this module (blue_add_test(...)).
 blue_add_test(NAME test_topopt
-  SOURCES fe.test.cpp filter.test.cpp simp.test.cpp simp3d.test.cpp shin.test.cpp output.test.cpp
-          stress.test.cpp shin_checks.test.cpp am_filter.test.cpp
+  SOURCES fe.test.cpp filter.test.cpp simp.test.cpp simp3d.test.cpp output.test.cpp
+          stress.test.cpp am_filter.test.cpp
           test_mgcg_quad4.cpp filter_split.test.cpp
   LIBS blue::topopt)
 # The `blue topopt` command, in-process (needs the whole blue_cli).

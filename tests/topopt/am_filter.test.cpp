@@ -3,7 +3,7 @@
 #include <algorithm>
 #include <random>
 
-#include "analysis/input_error.hpp"
+#include "core/input_error.hpp"
 #include "topopt/filter/projection.hpp"
 #include "topopt/problems/cantilever.hpp"
 #include "topopt/simp.hpp"

@@ -3,7 +3,7 @@
 #include <cmath>
 #include <random>
 
-#include "analysis/input_error.hpp"
+#include "core/input_error.hpp"
 #include "topopt/filter/density_filter.hpp"
 #include "topopt/filter/projection.hpp"
 

@@ -3,7 +3,7 @@
 #include <cmath>
 #include <random>
 
-#include "analysis/input_error.hpp"
+#include "core/input_error.hpp"
 #include "topopt/problems/cantilever.hpp"
 #include "topopt/problems/mbb.hpp"
 #include "topopt/simp.hpp"

@@ -2,7 +2,7 @@
 
 #include <random>
 
-#include "analysis/input_error.hpp"
+#include "core/input_error.hpp"
 #include "topopt/fe/assembly.hpp"
 #include "topopt/problems/cantilever.hpp"
 #include "topopt/simp.hpp"

@@ -2,7 +2,7 @@
 
 #include <cmath>
 
-#include "analysis/input_error.hpp"
+#include "core/input_error.hpp"
 #include "topopt/fe/stress.hpp"
 #include "topopt/problem.hpp"
 

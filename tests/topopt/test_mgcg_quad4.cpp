@@ -10,7 +10,7 @@
 #include <random>
 #include <vector>
 
-#include "analysis/input_error.hpp"
+#include "core/input_error.hpp"
 #include "topopt/fe/assembly.hpp"
 #include "topopt/problems/cantilever.hpp"
 #include "topopt/problems/mbb.hpp"

@@ -12,12 +12,12 @@
 
 #include "analysis/design/design.hpp"
 #include "tests/topopt/shin_design_text.hpp"
-#include "analysis/input_error.hpp"
+#include "core/input_error.hpp"
 #include "tools/cli/cli.hpp"
 #include "topopt/filter/density_filter.hpp"
 #include "topopt/problems/cantilever.hpp"
 #include "topopt/problems/mbb.hpp"
-#include "topopt/problems/shin.hpp"
+#include "analysis/shin/shin_problem.hpp"
 #include "topopt/simp.hpp"
 #include "topopt/symmetry.hpp"
 

@@ -8,7 +8,7 @@
 
 #include <fmt/format.h>
 
-#include "analysis/input_error.hpp"
+#include "core/input_error.hpp"
 #include "reports/review.hpp"
 #include "tools/cli/cli.hpp"
 

@@ -12,7 +12,7 @@
 #include <string>
 
 #include "analysis/design/design.hpp"
-#include "analysis/units.hpp"
+#include "core/units.hpp"
 
 namespace blue::cli {
 

@@ -8,7 +8,7 @@
 #include "analysis/belt/belt_checks.hpp"
 #include "analysis/belt/belt_solve.hpp"
 #include "analysis/belt/timing_belt.hpp"
-#include "analysis/input_error.hpp"
+#include "core/input_error.hpp"
 #include "tools/cli/cli.hpp"
 #include "tools/cli/quantity_option.hpp"
 

@@ -2,8 +2,8 @@
 #include <iostream>
 #include <memory>
 
-#include "analysis/atomic_file.hpp"
-#include "analysis/input_error.hpp"
+#include "core/atomic_file.hpp"
+#include "core/input_error.hpp"
 #include "reports/render.hpp"
 #include "tools/cli/cli.hpp"
 #include "tools/cli/design_option.hpp"

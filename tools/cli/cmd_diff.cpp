@@ -6,8 +6,8 @@
 #include <memory>
 #include <sstream>
 
-#include "analysis/atomic_file.hpp"
-#include "analysis/input_error.hpp"
+#include "core/atomic_file.hpp"
+#include "core/input_error.hpp"
 #include "reports/diff.hpp"
 #include "reports/results.hpp"
 #include "tools/cli/cli.hpp"

@@ -9,7 +9,7 @@
 #include "analysis/dynamics/motors.hpp"
 #include "analysis/dynamics/rnea.hpp"
 #include "analysis/dynamics/urdf.hpp"
-#include "analysis/input_error.hpp"
+#include "core/input_error.hpp"
 #include "analysis/mass/bodies.hpp"
 #include "reports/results.hpp"
 #include "tools/cli/cli.hpp"

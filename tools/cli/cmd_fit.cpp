@@ -10,11 +10,11 @@
 #include <memory>
 #include <sstream>
 
-#include "analysis/atomic_file.hpp"
+#include "core/atomic_file.hpp"
 #include "analysis/dynamics/motors.hpp"
 #include "analysis/identify/fit.hpp"
 #include "analysis/identify/fitted_design.hpp"
-#include "analysis/input_error.hpp"
+#include "core/input_error.hpp"
 #include "analysis/mass/bodies.hpp"
 #include "reports/bench_tests.hpp"
 #include "reports/fit_figure.hpp"

@@ -2,8 +2,8 @@
 #include <filesystem>
 #include <iostream>
 
-#include "analysis/atomic_file.hpp"
-#include "analysis/input_error.hpp"
+#include "core/atomic_file.hpp"
+#include "core/input_error.hpp"
 #include "tools/cli/cli.hpp"
 
 namespace blue::cli {

@@ -8,7 +8,7 @@
 #include <memory>
 #include <sstream>
 
-#include "analysis/input_error.hpp"
+#include "core/input_error.hpp"
 #include "analysis/mass/bodies.hpp"
 #include "analysis/mass/mesh_part.hpp"
 #include "meshes/io/read_mesh.hpp"

@@ -11,8 +11,8 @@
 #include <regex>
 #include <sstream>
 
-#include "analysis/atomic_file.hpp"
-#include "analysis/input_error.hpp"
+#include "core/atomic_file.hpp"
+#include "core/input_error.hpp"
 #include "tools/cli/cli.hpp"
 
 namespace blue::cli {

@@ -7,7 +7,7 @@
 #include <memory>
 
 #include "analysis/belt/belt_checks.hpp"
-#include "analysis/input_error.hpp"
+#include "core/input_error.hpp"
 #include "analysis/shaft/fatigue.hpp"
 #include "analysis/shaft/marin.hpp"
 #include "tools/cli/cli.hpp"

@@ -6,8 +6,8 @@
 #include <memory>
 #include <thread>
 
-#include "analysis/atomic_file.hpp"
-#include "analysis/input_error.hpp"
+#include "core/atomic_file.hpp"
+#include "core/input_error.hpp"
 #include "tools/cli/cli.hpp"
 #include "tools/cli/design_option.hpp"
 #include "tools/cli/sizing/search.hpp"

@@ -7,7 +7,7 @@
 #include <memory>
 
 #include "analysis/belt/belt_checks.hpp"
-#include "analysis/input_error.hpp"
+#include "core/input_error.hpp"
 #include "analysis/stress/printed_part.hpp"
 #include "analysis/stress/printed_parts.hpp"
 #include "tools/cli/cli.hpp"

@@ -11,8 +11,8 @@
 #include <iostream>
 #include <memory>
 
-#include "analysis/atomic_file.hpp"
-#include "analysis/input_error.hpp"
+#include "core/atomic_file.hpp"
+#include "core/input_error.hpp"
 #include "meshes/io/write_stl.hpp"
 #include "meshes/isosurface/density_isosurface.hpp"
 #include "tools/cli/cli.hpp"
@@ -22,7 +22,7 @@
 #include "topopt/output/history_writer.hpp"
 #include "topopt/problems/cantilever.hpp"
 #include "topopt/problems/mbb.hpp"
-#include "topopt/problems/shin.hpp"
+#include "analysis/shin/shin_problem.hpp"
 #include "topopt/simp.hpp"
 #include "topopt/symmetry.hpp"
 #ifdef BLUE_HAVE_PETSC

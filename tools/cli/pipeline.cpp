@@ -12,13 +12,13 @@
 #include <future>
 #include <optional>
 
-#include "analysis/atomic_file.hpp"
+#include "core/atomic_file.hpp"
 #include "analysis/belt/belt_checks.hpp"
 #include "analysis/dynamics/mjcf.hpp"
 #include "analysis/dynamics/motors.hpp"
 #include "analysis/dynamics/urdf.hpp"
 #include "analysis/identify/fit.hpp"
-#include "analysis/input_error.hpp"
+#include "core/input_error.hpp"
 #include "analysis/loads/actuator_loads.hpp"
 #include "analysis/loads/stance_loads.hpp"
 #include "analysis/shin/shin_checks.hpp"
@@ -30,7 +30,7 @@
 #include "reports/views.hpp"
 #include "tools/cli/cli.hpp"
 #include "topopt/fe/stress.hpp"
-#include "topopt/problems/shin.hpp"
+#include "analysis/shin/shin_problem.hpp"
 #include "topopt/simp.hpp"
 
 namespace blue::cli {
@@ -126,7 +126,7 @@ Eigen::VectorXd solid_densities(const topopt::Problem& problem, const topopt::Si
 // Stresses of the optimized (xPhys) and the solid shin under the design's own load cases.
 ShinDesignStress analyse_shin_design_cases(const analysis::ShinSpec& spec, const topopt::SimpOptions& options,
                                            const Eigen::VectorXd& xPhys, bool three_d) {
-  const topopt::Problem problem = topopt::shin_problem(spec, three_d);
+  const topopt::Problem problem = analysis::shin_problem(spec, three_d);
   ShinDesignStress d;
   d.cases = problem.load_cases.size();
   for (const topopt::LoadCase& c : problem.load_cases) d.names.push_back(c.name);
@@ -143,11 +143,11 @@ void stage_topopt(Context& ctx, reports::StageRecord& rec) {
   if (!ctx.design.shin) return skip(rec, "the design has no shin: section");
   const analysis::ShinSpec& spec = *ctx.design.shin;
   const bool three_d = ctx.options.topopt == TopoptMode::three_d;
-  const topopt::Problem problem = topopt::shin_problem(spec, three_d);
+  const topopt::Problem problem = analysis::shin_problem(spec, three_d);
   // As `blue topopt --problem shin`, with the design's printability controls (minimum member,
   // build direction).
   std::vector<std::string> print_notes;
-  topopt::SimpOptions o = topopt::shin_simp_options(spec, problem, /*printable=*/true, &print_notes);
+  topopt::SimpOptions o = analysis::shin_simp_options(spec, problem, /*printable=*/true, &print_notes);
   o.max_iterations = three_d ? kMaxIterations3d : kMaxIterations2d;
   const bool quiet = ctx.options.quiet;
   int last_reported = 0;
@@ -425,7 +425,7 @@ void stage_shin(Context& ctx, reports::StageRecord& rec) {
   std::vector<std::string> sources(spec.load_cases.size(), "design");
   fill_dynamics_cases(ctx, rec.key, spec, sources);
   const bool three_d = t.grid.is3d();
-  const topopt::Problem problem = topopt::shin_problem(spec, three_d);
+  const topopt::Problem problem = analysis::shin_problem(spec, three_d);
   if (problem.grid.element_count() != t.grid.element_count())
     throw ComputationError("shin stress: the check grid differs from the optimized one");
   // The design's cases, analysed beside the mass and dynamics stages (or here, if not started).

@@ -9,7 +9,7 @@
 #include <string>
 #include <vector>
 
-#include "analysis/input_error.hpp"
+#include "core/input_error.hpp"
 
 namespace blue::cli {
 

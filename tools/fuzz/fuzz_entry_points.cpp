@@ -9,8 +9,8 @@
 #include <stdexcept>
 
 #include "analysis/design/design.hpp"
-#include "analysis/input_error.hpp"
-#include "analysis/units.hpp"
+#include "core/input_error.hpp"
+#include "core/units.hpp"
 #include "meshes/io/read_mesh.hpp"
 
 namespace blue::fuzz {

@@ -7,8 +7,8 @@
 #include <cstdio>
 #include <sstream>
 
-#include "analysis/atomic_file.hpp"
-#include "analysis/input_error.hpp"
+#include "core/atomic_file.hpp"
+#include "core/input_error.hpp"
 #include "topopt/fe/assembly.hpp"
 
 namespace blue::topopt {

@@ -6,8 +6,8 @@
 #include <cstdio>
 #include <ostream>
 
-#include "analysis/atomic_file.hpp"
-#include "analysis/input_error.hpp"
+#include "core/atomic_file.hpp"
+#include "core/input_error.hpp"
 
 namespace blue::topopt {
 

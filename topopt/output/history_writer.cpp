@@ -4,7 +4,7 @@
 #include <cstdio>
 #include <ostream>
 
-#include "analysis/atomic_file.hpp"
+#include "core/atomic_file.hpp"
 
 namespace blue::topopt {
 

@@ -6,7 +6,7 @@
 #include <cmath>
 #include <string>
 
-#include "analysis/input_error.hpp"
+#include "core/input_error.hpp"
 #include "topopt/petsc/petsc_internal.hpp"
 
 namespace blue::topopt::petsc {

@@ -3,7 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
-#include "analysis/input_error.hpp"
+#include "core/input_error.hpp"
 #include "topopt/petsc/petsc_internal.hpp"
 
 namespace blue::topopt::petsc {

@@ -11,8 +11,8 @@
 #include <cstdio>
 #include <memory>
 
-#include "analysis/input_error.hpp"
-#include "analysis/resource_guard.hpp"
+#include "core/input_error.hpp"
+#include "core/resource_guard.hpp"
 #include "topopt/fe/assembly.hpp"
 #include "topopt/petsc/memory_estimate.hpp"
 #include "topopt/petsc/petsc_internal.hpp"

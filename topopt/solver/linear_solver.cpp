@@ -9,7 +9,7 @@
 #include <functional>
 #include <thread>
 
-#include "analysis/input_error.hpp"
+#include "core/input_error.hpp"
 #include "topopt/solver/direct_cholesky.hpp"
 #ifdef BLUE_HAVE_MGCG
 #include "topopt/solver/mgcg_hex8.hpp"

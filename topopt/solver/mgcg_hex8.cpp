@@ -5,8 +5,8 @@
 //   4. operators, smoother, transfers, V-cycle   5. CG.
 #include "topopt/solver/mgcg_hex8.hpp"
 
-#include "analysis/big_vector.hpp"
-#include "analysis/input_error.hpp"
+#include "core/big_vector.hpp"
+#include "core/input_error.hpp"
 #include "topopt/solver/mg/band_cholesky.hpp"
 #include "topopt/solver/mg/common.hpp"
 #include "topopt/solver/mg/kernels.hpp"

@@ -11,8 +11,8 @@
 //     coarse factorisation than they save in CG iterations.
 #include "topopt/solver/mgcg_quad4.hpp"
 
-#include "analysis/big_vector.hpp"
-#include "analysis/input_error.hpp"
+#include "core/big_vector.hpp"
+#include "core/input_error.hpp"
 #include "topopt/solver/mg/band_cholesky.hpp"
 #include "topopt/solver/mg/common.hpp"
 #include "topopt/solver/mg/quad4_kernels.hpp"

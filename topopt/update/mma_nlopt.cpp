@@ -4,7 +4,7 @@
 
 #include <vector>
 
-#include "analysis/input_error.hpp"
+#include "core/input_error.hpp"
 
 namespace blue::topopt {
 

@@ -5,7 +5,7 @@
 
 #include "analysis/belt/belt_checks.hpp"
 #include "analysis/design/design.hpp"
-#include "analysis/input_error.hpp"
+#include "core/input_error.hpp"
 
 using namespace blue;
 using Catch::Matchers::WithinAbs;

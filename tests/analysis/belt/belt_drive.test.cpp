@@ -3,7 +3,7 @@
 #include <cmath>
 
 #include "analysis/belt/belt_drive.hpp"
-#include "analysis/input_error.hpp"
+#include "core/input_error.hpp"
 
 using namespace blue;
 using Catch::Matchers::WithinAbs;

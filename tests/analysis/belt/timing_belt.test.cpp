@@ -4,7 +4,7 @@
 
 #include "analysis/belt/belt_solve.hpp"
 #include "analysis/belt/timing_belt.hpp"
-#include "analysis/input_error.hpp"
+#include "core/input_error.hpp"
 
 using namespace blue;
 using Catch::Matchers::WithinAbs;

@@ -3,7 +3,7 @@
 #include <catch2/catch.hpp>
 #include <cmath>
 
-#include "analysis/input_error.hpp"
+#include "core/input_error.hpp"
 
 using Catch::Matchers::Contains;
 using Catch::Matchers::WithinRel;

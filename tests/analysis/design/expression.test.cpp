@@ -4,7 +4,7 @@
 
 #include "analysis/design/design.hpp"
 #include "analysis/design/overrides.hpp"
-#include "analysis/input_error.hpp"
+#include "core/input_error.hpp"
 
 using Catch::Matchers::Contains;
 using Catch::Matchers::WithinRel;

@@ -4,7 +4,7 @@
 #include <cmath>
 
 #include "analysis/dynamics/actuator.hpp"
-#include "analysis/input_error.hpp"
+#include "core/input_error.hpp"
 
 using Catch::Matchers::WithinAbs;
 using Catch::Matchers::WithinRel;

@@ -11,7 +11,7 @@
 #include "analysis/dynamics/motors.hpp"
 #include "analysis/dynamics/rnea.hpp"
 #include "analysis/dynamics/urdf.hpp"
-#include "analysis/input_error.hpp"
+#include "core/input_error.hpp"
 
 using Catch::Matchers::WithinAbs;
 using Catch::Matchers::WithinRel;

@@ -12,7 +12,7 @@
 #include "analysis/dynamics/model.hpp"
 #include "analysis/dynamics/motors.hpp"
 #include "analysis/dynamics/rnea.hpp"
-#include "analysis/input_error.hpp"
+#include "core/input_error.hpp"
 #include "tests/analysis/dynamics/fixtures.hpp"
 
 using Catch::Matchers::WithinRel;

@@ -10,7 +10,7 @@
 #include "analysis/dynamics/mjcf.hpp"
 #include "analysis/dynamics/motors.hpp"
 #include "analysis/dynamics/urdf.hpp"
-#include "analysis/input_error.hpp"
+#include "core/input_error.hpp"
 #include "analysis/mass/bodies.hpp"
 
 using Catch::Matchers::WithinAbs;

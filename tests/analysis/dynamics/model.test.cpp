@@ -9,7 +9,7 @@
 #include "analysis/dynamics/dcg.hpp"
 #include "analysis/dynamics/model.hpp"
 #include "analysis/dynamics/rnea.hpp"
-#include "analysis/input_error.hpp"
+#include "core/input_error.hpp"
 #include "tests/analysis/dynamics/fixtures.hpp"
 
 using Catch::Matchers::WithinAbs;

@@ -5,7 +5,7 @@
 
 #include "analysis/dynamics/dcg.hpp"
 #include "analysis/dynamics/simulate.hpp"
-#include "analysis/input_error.hpp"
+#include "core/input_error.hpp"
 #include "tests/analysis/dynamics/fixtures.hpp"
 
 using Catch::Matchers::WithinAbs;

@@ -4,7 +4,7 @@
 #include <sstream>
 
 #include "analysis/identify/bench_log.hpp"
-#include "analysis/input_error.hpp"
+#include "core/input_error.hpp"
 
 using Catch::Matchers::Contains;
 using Catch::Matchers::WithinAbs;

@@ -14,7 +14,7 @@
 #include "analysis/design/design.hpp"
 #include "analysis/dynamics/motors.hpp"
 #include "analysis/identify/bench_tests_spec.hpp"
-#include "analysis/input_error.hpp"
+#include "core/input_error.hpp"
 #include "tests/analysis/identify/synthetic_log.hpp"
 #include "reports/results.hpp"
 #include "tools/cli/pipeline.hpp"

@@ -11,7 +11,7 @@
 #include "analysis/dynamics/motors.hpp"
 #include "analysis/dynamics/simulate.hpp"
 #include "analysis/identify/fit.hpp"
-#include "analysis/input_error.hpp"
+#include "core/input_error.hpp"
 #include "tests/analysis/identify/synthetic_log.hpp"
 
 using Catch::Matchers::Contains;

@@ -6,7 +6,7 @@
 #include "analysis/design/design.hpp"
 #include "analysis/dynamics/motors.hpp"
 #include "analysis/identify/fitted_design.hpp"
-#include "analysis/input_error.hpp"
+#include "core/input_error.hpp"
 
 using Catch::Matchers::Contains;
 using Catch::Matchers::WithinRel;

@@ -9,7 +9,7 @@
 #include "analysis/dynamics/model.hpp"
 #include "analysis/dynamics/motors.hpp"
 #include "analysis/dynamics/rnea.hpp"
-#include "analysis/input_error.hpp"
+#include "core/input_error.hpp"
 #include "analysis/loads/stance_loads.hpp"
 
 using namespace blue;

@@ -8,7 +8,7 @@
 #include <fstream>
 
 #include "analysis/design/design.hpp"
-#include "analysis/input_error.hpp"
+#include "core/input_error.hpp"
 #include "analysis/mass/bodies.hpp"
 #include "meshes/primitives/primitives.hpp"
 

@@ -5,7 +5,7 @@
 
 #include <cmath>
 
-#include "analysis/input_error.hpp"
+#include "core/input_error.hpp"
 #include "analysis/mass/mass_properties.hpp"
 #include "analysis/mass/mesh_part.hpp"
 #include "meshes/primitives/primitives.hpp"

@@ -10,7 +10,7 @@
 #include <filesystem>
 
 #include "analysis/design/design.hpp"
-#include "analysis/input_error.hpp"
+#include "core/input_error.hpp"
 #include "analysis/mass/bodies.hpp"
 #include "analysis/mass/mesh_part.hpp"
 #include "meshes/io/read_mesh.hpp"

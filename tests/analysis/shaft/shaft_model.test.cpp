@@ -2,7 +2,7 @@
 
 #include <cmath>
 
-#include "analysis/input_error.hpp"
+#include "core/input_error.hpp"
 #include "analysis/shaft/shaft_model.hpp"
 
 using namespace blue;

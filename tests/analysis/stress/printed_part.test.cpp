@@ -4,7 +4,7 @@
 
 #include "analysis/belt/belt_checks.hpp"
 #include "analysis/design/design.hpp"
-#include "analysis/input_error.hpp"
+#include "core/input_error.hpp"
 #include "analysis/stress/printed_part.hpp"
 #include "analysis/stress/printed_parts.hpp"
 

@@ -7,7 +7,7 @@
 
 #include <fstream>
 
-#include "analysis/input_error.hpp"
+#include "core/input_error.hpp"
 #include "meshes/cgal/mesh_checks.hpp"
 #include "meshes/io/format_precheck.hpp"
 #include "meshes/io/read_mesh.hpp"

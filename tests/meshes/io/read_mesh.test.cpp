@@ -6,7 +6,7 @@
 #include <cmath>
 #include <fstream>
 
-#include "analysis/input_error.hpp"
+#include "core/input_error.hpp"
 #include "meshes/cgal/mesh_checks.hpp"
 #include "meshes/io/read_mesh.hpp"
 #include "meshes/primitives/primitives.hpp"

@@ -10,7 +10,7 @@
 #include <sstream>
 #include <string>
 
-#include "analysis/input_error.hpp"
+#include "core/input_error.hpp"
 #include "meshes/io/read_mesh.hpp"
 #include "meshes/isosurface/density_isosurface.hpp"
 

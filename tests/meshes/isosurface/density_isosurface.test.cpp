@@ -9,7 +9,7 @@
 #include <functional>
 #include <random>
 
-#include "analysis/input_error.hpp"
+#include "core/input_error.hpp"
 
 using Catch::Matchers::Contains;
 using Catch::Matchers::WithinAbs;

@@ -4,7 +4,7 @@
 
 #include <cmath>
 
-#include "analysis/input_error.hpp"
+#include "core/input_error.hpp"
 #include "meshes/cgal/mesh_checks.hpp"
 #include "meshes/primitives/primitives.hpp"
 

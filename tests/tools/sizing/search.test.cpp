@@ -7,7 +7,7 @@
 
 #include "analysis/design/design.hpp"
 #include "analysis/dynamics/actuator.hpp"
-#include "analysis/input_error.hpp"
+#include "core/input_error.hpp"
 #include "tools/cli/pipeline.hpp"
 #include "tools/cli/sizing/search.hpp"
 #include "tools/cli/sizing/size_report.hpp"

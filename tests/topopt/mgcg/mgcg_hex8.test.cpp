@@ -3,7 +3,7 @@
 // stiffness used for the tests against top3d's printed lk_H8.
 #include "topopt/solver/mgcg_hex8.hpp"
 
-#include "analysis/input_error.hpp"
+#include "core/input_error.hpp"
 #include "tests/topopt/mgcg/mgcg_test_support.hpp"
 
 #include <catch2/catch.hpp>

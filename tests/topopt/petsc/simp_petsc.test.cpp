@@ -19,11 +19,11 @@
 #include <cstdlib>
 
 #include "analysis/design/design.hpp"
-#include "analysis/input_error.hpp"
+#include "core/input_error.hpp"
 #include "topopt/petsc/memory_estimate.hpp"
 #include "topopt/petsc/simp_petsc.hpp"
 #include "topopt/problems/cantilever.hpp"
-#include "topopt/problems/shin.hpp"
+#include "analysis/shin/shin_problem.hpp"
 #include "topopt/simp.hpp"
 #include "topopt/symmetry.hpp"
 

@@ -15,7 +15,7 @@
 
 #include "analysis/belt/belt_checks.hpp"
 #include "analysis/dynamics/spec.hpp"
-#include "analysis/input_error.hpp"
+#include "core/input_error.hpp"
 #include "analysis/loads/actuator_loads.hpp"
 #include "reports/render.hpp"
 #include "reports/views.hpp"

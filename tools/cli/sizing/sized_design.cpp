@@ -8,8 +8,8 @@
 
 #include <yaml-cpp/yaml.h>
 
-#include "analysis/input_error.hpp"
-#include "analysis/units.hpp"
+#include "core/input_error.hpp"
+#include "core/units.hpp"
 #include "tools/cli/sizing/search.hpp"
 
 namespace blue::sizing {

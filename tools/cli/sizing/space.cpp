@@ -11,9 +11,9 @@
 
 #include "analysis/belt/belt_solve.hpp"
 #include "analysis/dynamics/actuator.hpp"
-#include "analysis/input_error.hpp"
-#include "analysis/text.hpp"
-#include "analysis/units.hpp"
+#include "core/input_error.hpp"
+#include "core/text.hpp"
+#include "core/units.hpp"
 
 namespace blue::sizing {
 namespace {

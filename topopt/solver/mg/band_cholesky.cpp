@@ -2,7 +2,7 @@
 // "band Cholesky"): work n*bw^2/2 multiply-adds, storage n*(bw+1).
 #include "topopt/solver/mg/band_cholesky.hpp"
 
-#include "analysis/input_error.hpp"
+#include "core/input_error.hpp"
 #include "topopt/solver/mg/simd.hpp"
 
 #include <algorithm>

@@ -6,7 +6,7 @@
 #include <sstream>
 #include <string>
 
-#include "analysis/input_error.hpp"
+#include "core/input_error.hpp"
 #include "topopt/solver/mg/simd.hpp"
 
 #include <Eigen/Eigenvalues>

@@ -1,11 +1,13 @@
-#include "topopt/problems/shin.hpp"
+#include "analysis/shin/shin_problem.hpp"
 
 #include <cmath>
 #include <cstdio>
 
-#include "analysis/input_error.hpp"
+#include "core/input_error.hpp"
 
-namespace blue::topopt {
+namespace blue::analysis {
+
+using namespace topopt;
 
 namespace {
 
@@ -39,7 +41,7 @@ std::string fmt(const char* f, double a, double b = 0, double c = 0) {
 
 }  // namespace
 
-Problem shin_problem(const analysis::ShinSpec& s, bool three_d, int nelx) {
+Problem shin_problem(const ShinSpec& s, bool three_d, int nelx) {
   Problem p;
   p.name = "shin";
   double h = three_d ? s.element_size_3d : s.element_size;
@@ -192,30 +194,11 @@ Problem shin_problem(const analysis::ShinSpec& s, bool three_d, int nelx) {
   return p;
 }
 
-double shin_rmin_elements(const analysis::ShinSpec& spec, const Problem& problem) {
+double shin_rmin_elements(const ShinSpec& spec, const Problem& problem) {
   return spec.filter_radius / problem.grid.h;
 }
 
-std::string apply_min_member(SimpOptions& o, const Grid& g, double min_member) {
-  require(std::isfinite(min_member) && min_member >= 0, "min_member", min_member * 1e3, "mm", "must be >= 0");
-  if (min_member == 0) return "";
-  const double r = min_member / (2 * g.h);
-  if (r <= o.rmin && o.filter == FilterKind::density)
-    // The filter's own length scale (members about 2 rmin wide) is already at least the
-    // minimum member: a projection would only sharpen the boundary, at the price of a
-    // continuation that does not settle by the design-change criterion.
-    return fmt("minimum member %.4g mm <= 2 rmin = %.4g mm: the density filter's length scale covers it "
-               "(no projection)",
-               min_member * 1e3, 2 * o.rmin * g.h * 1e3);
-  o.filter = FilterKind::heaviside;
-  const bool raised = r > o.rmin;
-  if (raised) o.rmin = r;
-  return fmt("minimum member %.4g mm: heaviside projection, rmin = %.4g elements", min_member * 1e3, o.rmin) +
-         (raised ? std::string(" (raised to min_member / 2)")
-                 : fmt(" (the filter radius already gives members of about %.4g mm)", 2 * o.rmin * g.h * 1e3));
-}
-
-SimpOptions shin_simp_options(const analysis::ShinSpec& spec, const Problem& problem, bool printable,
+SimpOptions shin_simp_options(const ShinSpec& spec, const Problem& problem, bool printable,
                               std::vector<std::string>* notes) {
   SimpOptions o;
   o.volfrac = spec.volume_fraction;
@@ -232,4 +215,4 @@ SimpOptions shin_simp_options(const analysis::ShinSpec& spec, const Problem& pro
   return o;
 }
 
-}  // namespace blue::topopt
+}  // namespace blue::analysis

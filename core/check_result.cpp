@@ -1,9 +1,9 @@
-#include "analysis/check_result.hpp"
+#include "core/check_result.hpp"
 
 #include <cmath>
 #include <limits>
 
-#include "analysis/input_error.hpp"
+#include "core/input_error.hpp"
 
 namespace blue {
 

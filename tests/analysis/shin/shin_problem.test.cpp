@@ -4,8 +4,8 @@
 
 #include "analysis/design/design.hpp"
 #include "tests/topopt/shin_design_text.hpp"
-#include "analysis/input_error.hpp"
-#include "topopt/problems/shin.hpp"
+#include "core/input_error.hpp"
+#include "analysis/shin/shin_problem.hpp"
 #include "topopt/simp.hpp"
 
 using Catch::Matchers::Contains;

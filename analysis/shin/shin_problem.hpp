@@ -17,38 +17,27 @@
 /// infill * E, nu of the spec's material, Emin = 1e-9 E.
 #include "analysis/shin/shin_spec.hpp"
 #include "topopt/problem.hpp"
+#include "topopt/filter/min_member.hpp"
 #include "topopt/simp.hpp"
 
 #include <string>
 #include <vector>
 
-namespace blue::topopt {
+namespace blue::analysis {
 
 /// Builds the shin problem; `three_d` picks the hexahedral grid. `nelx` > 0 overrides the
 /// element size (h = width / nelx; the length is rounded to whole elements and noted).
 /// Throws InputError if the grid is too coarse to represent a hole (< 2 elements across).
-Problem shin_problem(const analysis::ShinSpec& spec, bool three_d, int nelx = 0);
+topopt::Problem shin_problem(const ShinSpec& spec, bool three_d, int nelx = 0);
 
 /// Filter radius of the spec in elements of the problem's grid (spec.filter_radius / h).
-double shin_rmin_elements(const analysis::ShinSpec& spec, const Problem& problem);
+double shin_rmin_elements(const ShinSpec& spec, const topopt::Problem& problem);
 
-/// Minimum member size by projection (Guest, Prevost & Belytschko, "Achieving minimum length
-/// scale in topology optimization using nodal design variables and projection functions",
-/// Int J Numer Meth Eng 61:238-254, 2004): a density filter of radius rmin followed by a
-/// Heaviside projection makes solid members at least 2 rmin wide, so `min_member` [m] > 0 sets
-/// the heaviside filter and rmin = max(rmin, min_member / (2 h)) [elements]. Our projection's
-/// threshold is volume-preserving (about 0.5, not Guest's 0), with which the bound is
-/// approximate (Wang, Lazarov & Sigmund 2011 show only the robust formulation imposes it
-/// exactly); 0 leaves the options unchanged, and so does a min_member the density filter's own
-/// length scale already covers (min_member <= 2 rmin h: members of the filtered field are about
-/// 2 rmin wide; the projection would only sharpen the boundary). Returns a note describing what
-/// was set.
-std::string apply_min_member(SimpOptions& options, const Grid& grid, double min_member);
 
 /// The options `blue topopt --problem shin` and `blue check` use: volfrac, penal, rmin from the
 /// spec, the density filter, and with `printable` the spec's min_member (apply_min_member) and
-/// build_direction (SimpOptions::build_direction). Notes of what was applied go to `notes`.
-SimpOptions shin_simp_options(const analysis::ShinSpec& spec, const Problem& problem, bool printable,
+/// build_direction (SimpOptions::build_direction; topopt::apply_min_member). Notes of what was applied go to `notes`.
+topopt::SimpOptions shin_simp_options(const ShinSpec& spec, const topopt::Problem& problem, bool printable,
                               std::vector<std::string>* notes = nullptr);
 
-}  // namespace blue::topopt
+}  // namespace blue::analysis

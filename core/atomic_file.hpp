@@ -14,7 +14,7 @@
 #include <string>
 #include <string_view>
 
-#include "analysis/input_error.hpp"
+#include "core/input_error.hpp"
 
 namespace blue {
 

@@ -1,4 +1,4 @@
-#include "analysis/units.hpp"
+#include "core/units.hpp"
 
 #include <cctype>
 #include <cmath>
@@ -10,9 +10,8 @@
 #include <sstream>
 #include <vector>
 
-#include "analysis/design/design_node.hpp"
-#include "analysis/input_error.hpp"
-#include "analysis/text.hpp"
+#include "core/input_error.hpp"
+#include "core/text.hpp"
 
 namespace blue::units {
 
@@ -92,7 +91,7 @@ std::string lower(const std::string& s) {
 }
 
 // The known unit nearest to `sym` as a "did you mean" hint, or "" when none is plausibly a
-// typo (at most a third of the letters wrong, minimum 2 edits, as design::nearest). Ranked by:
+// typo (at most a third of the letters wrong, minimum 2 edits, as nearest in core/text.hpp). Ranked by:
 // 1) the expected dimension, when the symbol is the whole unit ("15 mmm" for a length: 'mm',
 //    not 'Nmm'); 2) the edit distance ignoring case ("mpa": 'MPa'); 3) the exact edit distance;
 // 4) the shorter unit (the base or the more common one: 'mm' before 'Nmm'); 5) the name.
@@ -109,9 +108,9 @@ std::string suggest_unit(const std::string& sym, const Dimension* expected) {
   using Key = std::tuple<int, std::size_t, std::size_t, std::size_t, std::string>;
   std::optional<Key> best;
   for (const auto& c : all) {
-    const std::size_t folded = design::edit_distance(sym_lower, lower(c.name));
+    const std::size_t folded = edit_distance(sym_lower, lower(c.name));
     if (folded > allowed) continue;
-    const Key key{expected && c.dim == *expected ? 0 : 1, folded, design::edit_distance(sym, c.name), c.name.size(),
+    const Key key{expected && c.dim == *expected ? 0 : 1, folded, edit_distance(sym, c.name), c.name.size(),
                   c.name};
     if (!best || key < *best) best = key;
   }
