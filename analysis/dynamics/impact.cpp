@@ -5,7 +5,7 @@
 #include <sstream>
 
 #include "analysis/dynamics/tree_algorithms.hpp"
-#include "analysis/input_error.hpp"
+#include "core/input_error.hpp"
 
 namespace blue::dynamics {
 

@@ -10,7 +10,7 @@
 
 #include "analysis/dynamics/chain_tree.hpp"
 #include "analysis/dynamics/tree_algorithms.hpp"
-#include "analysis/input_error.hpp"
+#include "core/input_error.hpp"
 
 namespace blue::dynamics {
 

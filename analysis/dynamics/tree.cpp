@@ -5,7 +5,7 @@
 #include <limits>
 #include <sstream>
 
-#include "analysis/input_error.hpp"
+#include "core/input_error.hpp"
 
 namespace blue::dynamics {
 

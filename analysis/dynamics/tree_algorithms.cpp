@@ -3,7 +3,7 @@
 #include <Eigen/Cholesky>
 #include <sstream>
 
-#include "analysis/input_error.hpp"
+#include "core/input_error.hpp"
 
 namespace blue::dynamics {
 

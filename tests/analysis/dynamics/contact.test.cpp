@@ -10,7 +10,7 @@
 #include "analysis/dynamics/contact.hpp"
 #include "analysis/dynamics/rnea.hpp"
 #include "analysis/dynamics/tree_algorithms.hpp"
-#include "analysis/input_error.hpp"
+#include "core/input_error.hpp"
 #include "fixtures.hpp"
 
 using namespace blue;

@@ -16,7 +16,7 @@
 #include "analysis/dynamics/motors.hpp"
 #include "analysis/dynamics/tree_algorithms.hpp"
 #include "analysis/dynamics/urdf.hpp"
-#include "analysis/input_error.hpp"
+#include "core/input_error.hpp"
 #include "analysis/mass/bodies.hpp"
 
 using namespace blue;
@@ -184,4 +184,44 @@ TEST_CASE("motion: bad motions are refused with the file, the field and the rule
   CHECK_THROWS_WITH(load("  - {name: x, source: joints, phases: [{contacts: both, duration: 1 s}], joints: {r_knee: "
                          "{amplitude: 200 deg, period: 1 s}}}\n"),
                     Catch::Contains("leaves the joint range"));
+}
+
+TEST_CASE("motion: standing still on one flat foot, the sole is level and its centre of pressure is the CoM's "
+          "ground projection (statics)",
+          "[analysis][dynamics][motion][closed-form]") {
+  const Blue& b = blue_robot();
+  const TreeModel& t = b.standing.tree;
+  ContactSet flat = b.standing.contacts;
+  FootContact& f = flat.feet[0];
+  f.kind = ContactKind::flat;
+  // The sole level at the reference pose: its frame aligned with W there.
+  TreeData d(t);
+  tree_forward_kinematics(t, d, tree_configuration(t, t.X_W_root, b.design.dynamics->robot.standing));
+  f.X_BF.linear() = d.X_WB[f.body].linear().transpose();
+  f.polygon = {{-0.03, -0.04}, {0.03, -0.04}, {0.03, 0.04}, {-0.03, 0.04}};
+  // Joints away from standing, so the CoM is not over the foot point.
+  MotionSpec spec = motion(b, "stand_right");
+  spec.standing[0] += 0.15;  // r_knee
+  spec.standing[4] += 0.3;   // l_hip_flexion
+  const MotionResult r = solve_motion(t, flat, spec);
+  const MotionSample& s = r.samples.front();
+  tree_forward_kinematics(t, d, s.q);
+  const Eigen::Isometry3d F = d.X_WB[f.body] * f.X_BF;
+  CHECK(std::abs(F.linear()(2, 2) - 1.0) <= 1e-12);  // sole level
+  CHECK(std::abs(F.translation().z()) <= 1e-12);
+  const double mg = total_mass(t) * t.gravity_W.norm();
+  CHECK_THAT(s.contact.feet[0].force_W.z(), Catch::Matchers::WithinRel(mg, 1e-12));
+  const Eigen::Vector2d cop_W = F.translation().head<2>() + (F.linear() * Eigen::Vector3d(s.contact.feet[0].cop_F.x(),
+                                                                                          s.contact.feet[0].cop_F.y(), 0))
+                                                                .head<2>();
+  CHECK((cop_W - s.com.head<2>()).norm() <= 1e-9);
+  CHECK((s.com - F.translation()).head<2>().norm() > 1e-3);  // the test means something: the CoM is off the point
+  // Inside a 6 x 8 cm sole this is feasible; a 1 cm sole is left by the centre of pressure.
+  CHECK(r.feasible == ((s.com - F.translation()).head<2>().cwiseAbs().maxCoeff() < 0.03));
+  f.polygon = {{-0.005, -0.005}, {0.005, -0.005}, {0.005, 0.005}, {-0.005, 0.005}};
+  const MotionResult small = solve_motion(t, flat, spec);
+  CHECK_FALSE(small.feasible);
+  bool said = false;
+  for (const auto& why : small.reasons) said = said || why.find("leaves the support polygon") != std::string::npos;
+  CHECK(said);
 }
