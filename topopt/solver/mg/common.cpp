@@ -258,6 +258,17 @@ double cg_update_n(double* __restrict u, double* __restrict r, const double* __r
   return sum;
 }
 
+BLUE_MG_CLONES
+void correct_n(double* __restrict res, const double* __restrict a, double* __restrict x,
+               const double* __restrict t, Index N, int comps, Index begin, Index end) {
+  for (int c = 0; c < comps; ++c) {
+    const Index o = c * N;
+    for (Index n = begin + o; n < end + o; ++n) res[n] -= a[n];
+    if (x)
+      for (Index n = begin + o; n < end + o; ++n) x[n] += t[n];
+  }
+}
+
 #undef BLUE_LD
 #undef BLUE_ST
 

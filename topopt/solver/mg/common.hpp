@@ -1,6 +1,7 @@
 #pragma once
 /// Private: pieces shared by the geometric multigrid-CG solvers of topopt/solver/
-/// (mgcg_hex8.cpp in 3D, mgcg_quad4.cpp in 2D) that do not depend on the element: option
+/// (mg/multigrid.hpp, instantiated by mgcg_hex8.cpp in 3D and mgcg_quad4.cpp in 2D) that do not
+/// depend on the dimension or the element: option
 /// checks, machine queries, the per-axis transfer tables of a grid coarsened by 1 or 2, the
 /// Lanczos estimate of lambda_max(D^-1 A) and the preconditioned CG loop.
 #include <algorithm>
@@ -12,7 +13,7 @@
 
 #include <Eigen/Core>
 
-#include "topopt/solver/mgcg_hex8.hpp"
+#include "topopt/solver/mgcg.hpp"
 
 #ifdef _OPENMP
 #include <omp.h>
@@ -21,6 +22,9 @@
 namespace blue::topopt::mg {
 
 using Index = std::ptrdiff_t;
+
+/// Batch width of the SIMD kernels along a node column (doubles; 8 = one AVX-512 register).
+inline constexpr int kBatch = 8;
 
 /// Processors OpenMP may use (1 without OpenMP).
 int hardware_threads();
@@ -78,6 +82,10 @@ double dot_n(const double* a, const double* b, Index n);
 void sub_n(double* r, const double* f, const double* q, Index n);
 void xpby_n(double* p, const double* z, double beta, Index n);
 double cg_update_n(double* u, double* r, const double* p, const double* q, double alpha, Index n);
+/// For each of `comps` components c (N apart), on node slots [begin, end): res -= a, and x += t
+/// when x is not null.
+void correct_n(double* res, const double* a, double* x, const double* t, Index N, int comps, Index begin,
+               Index end);
 
 /// f(b, e) on [0, n) split into one 8-aligned chunk per thread (one thread when n <= min);
 /// returns the sum of f's results.

@@ -166,17 +166,6 @@ void q4_cheb_step(const double* __restrict B, const double* __restrict t, double
 }
 
 BLUE_MG_CLONES
-void q4_correct(double* __restrict res, const double* __restrict a, double* __restrict x,
-                const double* __restrict t, Index N, Index begin, Index end) {
-  for (int c = 0; c < 2; ++c) {
-    const Index o = c * N;
-    for (Index n = begin + o; n < end + o; ++n) res[n] -= a[n];
-    if (x)
-      for (Index n = begin + o; n < end + o; ++n) x[n] += t[n];
-  }
-}
-
-BLUE_MG_CLONES
 void galerkin_accumulate_q4(const double* __restrict Kc, const double* __restrict W,
                             double* __restrict Kout, double* __restrict T) {
   simd::galerkin_accumulate_impl<4, 2>(Kc, W, Kout, T);

@@ -1,6 +1,6 @@
 #pragma once
 /// Private compute kernels of the 2D multigrid-CG solver (topopt/solver/mgcg_quad4.hpp). Not a
-/// public API: layouts and contracts are those of mgcg_quad4.cpp.
+/// public API: layouts and contracts are those of mg/multigrid.hpp and mgcg_quad4.cpp.
 ///
 /// Layout ("SoA grid vector", 2D): a level's node (j, i) (j = row from the top, fastest; i =
 /// column) has index n = margin + j + i*L, and a vector holds its two displacement components as
@@ -38,10 +38,6 @@ void q4_cheb_first(const double* B, const double* b, double* res, double* d, dou
 /// step: res -= t; d = c1 d + c2 B res; x += d.
 void q4_cheb_step(const double* B, const double* t, double* res, double* d, double* x, std::ptrdiff_t N,
                   std::ptrdiff_t begin, std::ptrdiff_t end, double c1, double c2);
-/// res -= a, and x += t when x is not null (both components).
-void q4_correct(double* res, const double* a, double* x, const double* t, std::ptrdiff_t N, std::ptrdiff_t begin,
-                std::ptrdiff_t end);
-
 /// Kout += (W (x) I2)^T Kc (W (x) I2), 8x8 row-major, W: 4x4 node weights
 /// (W[qf*4 + qc]). scratch: 64 doubles.
 void galerkin_accumulate_q4(const double* Kc, const double* W, double* Kout, double* scratch);

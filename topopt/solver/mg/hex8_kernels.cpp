@@ -3,7 +3,7 @@
 // target has; on x86-64 each hot kernel is compiled three times (AVX-512, AVX2+FMA, SSE2) and
 // the loader picks the best one for the running CPU (GCC target_clones / ifunc), so the build
 // stays portable and needs no -march flag.
-#include "topopt/solver/mg/kernels.hpp"
+#include "topopt/solver/mg/hex8_kernels.hpp"
 
 #include "topopt/solver/mg/common.hpp"
 #include "topopt/solver/mg/simd.hpp"

@@ -1,6 +1,6 @@
 #pragma once
-/// Private compute kernels of the multigrid-CG hex8 solver (topopt/solver/mgcg_hex8.hpp).
-/// Not a public API: layouts and contracts are those of mgcg_hex8.cpp.
+/// Private compute kernels of the multigrid-CG hex8 solver (topopt/solver/mgcg_hex8.hpp, mg/multigrid.hpp).
+/// Not a public API: layouts and contracts are those of mg/multigrid.hpp and mgcg_hex8.cpp.
 ///
 /// Layout shared by all kernels ("SoA grid vector"): a level's node (j, i, k) has index
 /// n = margin + j + i*si + k*sk (j fastest), and a vector holds its three displacement
@@ -9,10 +9,9 @@
 /// Every slot that is not a real node (padding, margins) holds 0 in every vector.
 #include <cstddef>
 
-namespace blue::topopt::mg {
+#include "topopt/solver/mg/common.hpp"  // kBatch
 
-/// Batch width along j (doubles per SIMD batch; 8 = one AVX-512 register).
-inline constexpr int kBatch = 8;
+namespace blue::topopt::mg {
 
 /// y += sum over the elements of one column of elements of E_e * KE * x_e, for `nbatch`
 /// batches of kBatch elements along j. KE: 24x24 row-major in the internal local order

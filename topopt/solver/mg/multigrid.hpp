@@ -1,0 +1,1100 @@
+#pragma once
+/// Private: the geometric multigrid-CG solver of topopt/solver/mgcg.hpp, written once for both
+/// dimensions. Multigrid<Dim> is the whole method (level plan, grid layout, construction, Galerkin
+/// operators, smoother, transfers, V-cycle, CG, the public MgcgSolver<Dim> members); the element
+/// traits E = Element<Dim> (mgcg_quad4.cpp: Q4, mgcg_hex8.cpp: hex8) supply only what depends on
+/// the element:
+///   - kPerm[q]: external (top88 / top3d) local node of internal local node q;
+///   - make_grid(ne): the node-vector layout of a level (Grid below: margins, column stride,
+///     the range the vector kernels sweep, the fine element moduli layout);
+///   - the fine-level operator apply_fine(), its nodal diagonal blocks fine_diagonal(), the
+///     coarse stencil product apply_stencil(), the nodal block inverse invert_block() and product
+///     block_mul(), the Chebyshev steps cheb_first()/cheb_step(), the element Galerkin product
+///     galerkin() and axpy(), the load norm norm2();
+///   - the loop lengths below which loops run on one thread (kSerialBelow) and two choices of the
+///     method (kParallelGalerkin, kCoarseWithinFineWork).
+/// Each trait's arithmetic is that of the former per-dimension solver, so results are bit for
+/// bit those of mgcg_quad4.cpp / mgcg_hex8.cpp before they shared this file.
+///
+/// Layout ("SoA grid vector"): a level's node c = (c0, c1[, c2]) (axis 0 = the element rows,
+/// contiguous) has index n = margin + sum_a c_a stride_a, and a vector holds its Dim
+/// displacement components as Dim arrays of N doubles, v[d*N + n]. Every slot that is not a
+/// real node holds 0 in every vector. Element-local node q has offset bits (q >> a) & 1 along
+/// axis a; stencil slot s has offsets (s / 3^a) % 3 - 1.
+#include <algorithm>
+#include <array>
+#include <chrono>
+#include <cmath>
+#include <numeric>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "analysis/big_vector.hpp"
+#include "analysis/input_error.hpp"
+#include "topopt/solver/mg/band_cholesky.hpp"
+#include "topopt/solver/mg/common.hpp"
+#include "topopt/solver/mgcg.hpp"
+
+#ifdef _OPENMP
+#include <omp.h>
+#endif
+
+namespace blue::topopt::mg {
+
+/// Element traits, specialised in mgcg_quad4.cpp (2) and mgcg_hex8.cpp (3).
+template <int Dim>
+struct Element;
+
+template <int D>
+using Coords = std::array<int, D>;
+
+constexpr int pow3(int d) { return d == 0 ? 1 : 3 * pow3(d - 1); }
+inline Index round_up(Index v, Index m) { return (v + m - 1) / m * m; }
+
+/// Node-vector layout of one level (see the file comment).
+template <int D>
+struct Grid {
+  Coords<D> ne{}, nn{};            ///< elements and nodes per axis
+  std::array<Index, D> stride{};   ///< node index step per axis (stride[0] = 1)
+  Index margin = 0, N = 0;         ///< index of node 0; component stride
+  Index begin = 0, end = 0;        ///< node slots the vector kernels sweep (multiples of kBatch)
+  int node_batches = 0;            ///< kBatch batches covering a node column (column kernels)
+  std::array<Index, D> estride{};  ///< fine element moduli: index step per axis,
+  Index eoffset = 0, eslots = 0;   ///< index of element 0 and array size
+
+  Index node(const Coords<D>& c) const {
+    Index n = margin;
+    for (int a = 0; a < D; ++a) n += c[a] * stride[a];
+    return n;
+  }
+  Index element(const Coords<D>& c) const {
+    Index e = eoffset;
+    for (int a = 0; a < D; ++a) e += c[a] * estride[a];
+    return e;
+  }
+  Index nodes_real() const { return std::accumulate(nn.begin(), nn.end(), Index(1), std::multiplies<Index>()); }
+  Index elements_real() const { return std::accumulate(ne.begin(), ne.end(), Index(1), std::multiplies<Index>()); }
+  /// Node columns (all axes but 0).
+  Index columns() const { return nodes_real() / nn[0]; }
+};
+
+/// Coordinates (axis 0 = 0) of column `col` of a box of n (axis 1 fastest).
+template <int D>
+Coords<D> column_coords(Index col, const Coords<D>& n) {
+  Coords<D> c{};
+  for (int a = 1; a < D; ++a) {
+    c[a] = int(col % n[a]);
+    col /= n[a];
+  }
+  return c;
+}
+
+/// f(c) for every c of the box [0, n) (axis 0 fastest).
+template <int D, typename F>
+void for_box(const Coords<D>& n, F&& f) {
+  Index count = 1;
+  for (int a = 0; a < D; ++a) count *= n[a];
+  Coords<D> c{};
+  for (Index t = 0; t < count; ++t) {
+    f(c);
+    for (int a = 0; a < D && ++c[a] == n[a]; ++a) c[a] = 0;
+  }
+}
+
+/// The levels: elements per axis of each and the coarsening factor (1 or 2) per axis between them.
+template <int D>
+struct LevelPlan {
+  std::vector<Coords<D>> ne;
+  std::vector<Coords<D>> fac;
+};
+
+/// Banded factorisation work (dofs x bandwidth^2) of a grid of ne elements in the band order of
+/// BandOrder (axes by node count, the longest slowest).
+template <int D>
+double band_work(const Coords<D>& ne) {
+  std::array<double, D> nn{};
+  for (int a = 0; a < D; ++a) nn[a] = ne[a] + 1.0;
+  std::sort(nn.begin(), nn.end());
+  double dofs = D, reach = 1, step = 1;
+  for (int a = 0; a < D; ++a) dofs *= nn[a];
+  for (int a = 0; a + 1 < D; ++a) reach += (step *= nn[a]);
+  const double bw = D * reach + (D - 1);
+  return dofs * bw * bw;
+}
+
+/// Band ordering of the coarsest level: axes sorted by node count, the longest slowest.
+template <int D>
+struct BandOrder {
+  Coords<D> axis{};  ///< axis[0] fastest .. axis[D-1] slowest
+  Coords<D> n{};     ///< nodes along those
+  int dofs = 0, bw = 0;
+  int index(const Coords<D>& c) const {
+    int r = 0;
+    for (int t = D - 1; t >= 0; --t) r = r * n[t] + c[axis[t]];
+    return D * r;
+  }
+};
+
+template <int D>
+BandOrder<D> make_band_order(const Grid<D>& g) {
+  BandOrder<D> b;
+  std::iota(b.axis.begin(), b.axis.end(), 0);
+  std::sort(b.axis.begin(), b.axis.end(), [&](int x, int y) { return g.nn[x] < g.nn[y]; });
+  int reach = 1, step = 1;
+  b.dofs = D;
+  for (int t = 0; t < D; ++t) {
+    b.n[t] = g.nn[b.axis[t]];
+    b.dofs *= b.n[t];
+  }
+  // Largest index distance between two nodes of one element: (1, .., 1) in band axes.
+  for (int t = 0; t + 1 < D; ++t) reach += (step *= b.n[t]);
+  b.bw = std::min(b.dofs - 1, D * reach + D - 1);
+  return b;
+}
+
+/// Slab partition of a box of cells for race-free scatter: thread t owns cells with coordinate
+/// along `axis` in [bounds[t], bounds[t+1]); phase 1 runs all but each slab's last layer, phase 2
+/// the last layers (at least two layers apart), so no two threads ever write the same node.
+struct SlabPlan {
+  int axis = 0;
+  int threads = 1;
+  std::vector<int> bounds;
+};
+
+/// `work`: fine-grid elements the whole partition covers; below `min_work`, one thread.
+template <int D>
+SlabPlan make_slab_plan(const Coords<D>& n, int threads, bool allow_axis0, Index work, Index min_work) {
+  SlabPlan p;
+  if (work < min_work) threads = 1;  // not worth a parallel region
+  int best = -1;
+  for (int a = D - 1; a >= 0; --a) {
+    if (a == 0 && !allow_axis0) continue;
+    if (best < 0 || n[a] > n[best]) best = a;
+  }
+  p.axis = best;
+  p.threads = std::max(1, std::min(threads, n[best] / 2));
+  p.bounds.resize(p.threads + 1);
+  for (int t = 0; t <= p.threads; ++t) p.bounds[t] = int(Index(n[best]) * t / p.threads);
+  return p;
+}
+
+/// Calls f(lo, hi) on boxes of cells [lo, hi) per thread and phase as described above.
+template <int D, typename F>
+void run_slabs(const SlabPlan& p, const Coords<D>& n, F&& f) {
+  if (p.threads == 1) {
+    f(Coords<D>{}, n);
+    return;
+  }
+#ifdef _OPENMP
+#pragma omp parallel num_threads(p.threads)
+  {
+    const int t = omp_get_thread_num();
+    Coords<D> a{}, b = n;
+    a[p.axis] = p.bounds[t];
+    b[p.axis] = p.bounds[t + 1] - 1;
+    if (b[p.axis] > a[p.axis]) f(a, b);
+#pragma omp barrier
+    a[p.axis] = p.bounds[t + 1] - 1;
+    b[p.axis] = p.bounds[t + 1];
+    f(a, b);
+  }
+#else
+  f(Coords<D>{}, n);
+#endif
+}
+
+/// One grid level: its vectors, smoother, assembled operator and transfer tables to level + 1.
+template <int D>
+struct Level {
+  static constexpr int NQ = 1 << D, NS = pow3(D), NB = D * (D + 1) / 2;
+  Grid<D> g;
+  Coords<D> fac{};                  ///< coarsening factors to level + 1
+  BigVectorNoInit<double> x, b, res, d, t, freemask;
+  BigVectorNoInit<double> dinv;     ///< smoother's D^-1: NB x N, nodal blocks
+  BigVectorNoInit<float> Af;        ///< stencil [(s*D*D + a*D + b)*N + n] (float)
+  BigVectorNoInit<double> Ad;       ///< the same in double
+  std::array<Index, NQ> off{};      ///< node offset of internal local node q
+  std::array<Index, NS> soff{};     ///< node offset of stencil slot s
+  double lo = 0, hi = 0;            ///< Chebyshev interval of D^-1 A
+  int nchild = 0;                   ///< children of a coarse element and their NQ x NQ node weights
+  std::array<Coords<D>, NQ> child{};
+  std::array<double, NQ * NQ * NQ> W{};
+  std::array<AxisTransfer, D> tr;   ///< prolongation / restriction tables per axis
+  BigVectorNoInit<double> tbuf;     ///< prolongation: coarse columns x D x fine rows
+  BigVector<double> rbuf;           ///< restriction: threads x D x fine rows
+  bool has_stencil() const { return !Af.empty() || !Ad.empty(); }
+};
+
+/// Entries (row, column) of a nodal D x D block as stored: the diagonal, then the off-diagonals
+/// (a, a + k) for k = 1, 2, ... (2D: 00 11 01; 3D: 00 11 22 01 12 02).
+template <int D>
+struct BlockEntries {
+  static constexpr int NB = D * (D + 1) / 2;
+  std::array<int, NB> row{}, col{};
+  constexpr BlockEntries() {
+    int t = 0;
+    for (int k = 0; k < D; ++k)
+      for (int a = 0; a + k < D; ++a, ++t) {
+        row[t] = a;
+        col[t] = a + k;
+      }
+  }
+};
+
+/// Loops shorter than these run on one thread.
+struct SerialBelow {
+  Index entries;  ///< vector entries (the reductions of CG and Lanczos, whole-vector loops)
+  Index slots;    ///< node slots (the smoother's and the diagonal's sweeps)
+  Index nodes;    ///< real nodes of a level (column loops: transfers, stencils), fine elements (slabs)
+};
+
+/// The solver (see the file comment), with the traits E = Element<D>.
+template <int D>
+struct Multigrid {
+  using E = Element<D>;
+  static constexpr int NQ = 1 << D;      // element nodes
+  static constexpr int NE = NQ * D;      // element dofs
+  static constexpr int NK = NE * NE;     // element matrix entries
+  static constexpr int NS = pow3(D);     // stencil slots
+  static constexpr int NB = D * (D + 1) / 2;  // entries of a nodal block
+  static constexpr int kLanczosSteps = 10;     // eigenvalue estimate of D^-1 A per level and solve
+  static constexpr double kLambdaSafety = 1.1;  // Chebyshev upper bound = 1.1 x Lanczos estimate
+  static constexpr Index kSerialElements = 20000;  // grids with fewer elements run on one thread
+  static constexpr BlockEntries<D> kBlock{};
+  using C = Coords<D>;
+  using Options = typename MgcgSolver<D>::Options;
+  using Clock = std::chrono::steady_clock;
+
+  C nel_ext{};  // elements (nelx, nely[, nelz])
+  Options opt;
+  int threads = 1;
+  std::vector<Level<D>> lev;
+  int nlev = 0;  // lev[nlev-1] is the coarsest (direct solve)
+
+  // Fine level.
+  std::array<double, NK> KE{};          // internal local order, row-major
+  std::array<double, NQ * NB> KEblock{};  // per local node q: its nodal diagonal block
+  double fine_lambda_bound = 0;         // lambda_max(D_e^-1 KE) (x 1.001 for rounding)
+  std::vector<double> M;                // NQ x NK: P_c^T KE P_c for the children of a level-1 element
+  BigVectorNoInit<double> Ep;           // element moduli (Grid::element layout)
+  BigVectorNoInit<char> elem_fixed;     // same layout: element has a fixed dof
+  std::vector<Index> fixed;             // internal indices d*N + n of fixed dofs
+  BigVectorNoInit<double> u, p, q, f;   // CG vectors (r = lev[0].b, z = lev[0].x)
+  SlabPlan fine_plan, top_plan;
+
+  // Coarsest level.
+  BandOrder<D> border;
+  BandCholesky band;
+  std::vector<double> bandvec;
+  int pivots_replaced = 0;
+  bool moduli_set = false;   // set_moduli() has run: the operators are built
+  double setup_seconds = 0;  // of the last set_moduli()
+  std::vector<double> scratch;  // per thread: (nlev + 1) * NK
+
+  // -------------------------------------------------------------------------------------------
+  // 1. Level plan, sizes and checks.
+  // -------------------------------------------------------------------------------------------
+
+  // Internal axes: 0 = element rows (y), 1 = x, 2 = z.
+  static C internal(const C& ext) {
+    C c = ext;
+    std::swap(c[0], c[1]);
+    return c;
+  }
+  static Index ndof(const C& ext) {
+    Index n = D;
+    for (int a = 0; a < D; ++a) n *= ext[a] + 1;
+    return n;
+  }
+  static std::string rule(const char* each, const char* join) {  // "nelx*nely", "(nelx+1)*(nely+1)"
+    static const char* names[3] = {"nelx", "nely", "nelz"};
+    std::string s;
+    for (int a = 0; a < D; ++a) s += std::string(a ? join : "") + (each[0] ? "(" : "") + names[a] + each + (each[0] ? ")" : "");
+    return s;
+  }
+  static void check_dims(const C& ext) {
+    static const char* names[3] = {"mgcg nelx", "mgcg nely", "mgcg nelz"};
+    double dofs = D;
+    for (int a = 0; a < D; ++a) {
+      require(ext[a] >= 1, names[a], ext[a], "elements", "must be >= 1");
+      dofs *= ext[a] + 1.0;
+    }
+    require(dofs < 2e9, "mgcg dofs", dofs, "", "must be < 2e9 (32-bit dof indices)");
+  }
+
+  static LevelPlan<D> plan_levels(const C& ne0, const Options& o) {
+    LevelPlan<D> p;
+    p.ne.push_back(ne0);
+    // An axis is halved only while it keeps >= 2 elements: a coarse grid one element thick locks
+    // in bending and spoils the coarse correction (measured: 60x20x4 needs 29 CG iterations with
+    // a 15x5x1 coarsest grid, 19 with 15x5x2).
+    auto halvable = [](int n) { return n >= 3; };
+    for (;;) {
+      const C cur = p.ne.back();
+      if (std::none_of(cur.begin(), cur.end(), halvable)) break;
+      if (o.levels > 0) {
+        if (int(p.ne.size()) >= o.levels) break;
+      } else {
+        // Measured in 3D (bench_mgcg 30 10 2 --levels 1 / 2, and top3d(30,10,2,0.5,3,1.2)): one
+        // level (3069 dofs, bandwidth 113, 3.9e7) costs 6.3 ms of CPU per solve, two levels 5.2 ms
+        // with 15 CG iterations: a coarsest factorisation dearer than the fine products is not
+        // worth it.
+        double limit = o.coarse_work;
+        if (E::kCoarseWithinFineWork) {
+          double fine_work = ne0[0];
+          for (int a = 1; a < D; ++a) fine_work *= ne0[a];
+          limit = std::min(limit, fine_work * double(NK) * 50.0);
+        }
+        if (band_work<D>(cur) <= limit) break;
+      }
+      C nx{}, fa{};
+      for (int a = 0; a < D; ++a) {
+        fa[a] = halvable(cur[a]) ? 2 : 1;
+        nx[a] = fa[a] == 2 ? (cur[a] + 1) / 2 : cur[a];
+      }
+      p.fac.push_back(fa);
+      p.ne.push_back(nx);
+    }
+    return p;
+  }
+
+  static std::size_t estimate_memory_bytes(const C& ext, const Options& o) {
+    check_dims(ext);
+    check_options(o);
+    const LevelPlan<D> plan = plan_levels(internal(ext), o);
+    const int nl = int(plan.ne.size());
+    const int th = o.threads > 0 ? o.threads : hardware_threads();
+    std::size_t bytes = 0;
+    for (int l = 0; l < nl; ++l) {
+      const Grid<D> g = E::make_grid(plan.ne[l]);
+      const std::size_t v = std::size_t(D) * g.N * sizeof(double), blocks = std::size_t(NB) * g.N * sizeof(double);
+      const bool coarsest = l == nl - 1;
+      // Vectors: x b freemask, and on a smoothed level res d t and D^-1; u p q f on the fine one.
+      bytes += (coarsest ? 3 * v : 6 * v + blocks) + (l == 0 ? 4 * v : 0);
+      const std::size_t stencil = std::size_t(NS) * D * D * g.N;
+      if (!coarsest && l > 0) bytes += stencil * (o.float_coarse_stencils ? sizeof(float) : sizeof(double));
+      if (!coarsest && l == 0 && E::fine_assembled(o)) bytes += stencil * sizeof(double);
+      if (!coarsest) {  // transfer buffers (tbuf, rbuf)
+        const Grid<D> gn = E::make_grid(plan.ne[l + 1]);
+        bytes += std::size_t(gn.columns() + th) * D * g.nn[0] * sizeof(double);
+      }
+      if (l == 0) {
+        bytes += std::size_t(g.eslots) * (sizeof(double) + sizeof(char));
+        // Fixed-dof list: counted for supports on the largest face (8 bytes per fixed dof).
+        std::size_t face = 0;
+        for (int a = 0; a < D; ++a) face = std::max<std::size_t>(face, std::size_t(g.nodes_real() / g.nn[a]));
+        bytes += D * face * sizeof(Index);
+      }
+      if (coarsest) {
+        const BandOrder<D> b = make_band_order(g);
+        bytes += BandCholesky::storage_bytes(b.dofs, b.bw) + std::size_t(b.dofs) * sizeof(double);
+      }
+    }
+    bytes += std::size_t(th) * (nl + 1) * NK * sizeof(double) + NQ * NK * sizeof(double);
+    return bytes;
+  }
+
+  // -------------------------------------------------------------------------------------------
+  // 2. Construction (all allocation).
+  // -------------------------------------------------------------------------------------------
+
+  Multigrid(const C& ext, const double* KE_unitE, const std::vector<char>& fixed_dof, const Options& o)
+      : nel_ext(ext), opt(o) {
+    const C ne0 = internal(ext);
+    const Index nel = Grid<D>{ne0}.elements_real();
+    threads = o.threads > 0 ? o.threads : hardware_threads();
+    // Small grids run on one thread: a CG iteration takes ~1 ms there, and the ~40 thread
+    // synchronisations per iteration would cost more than they save.
+    if (o.threads == 0 && nel < kSerialElements) threads = 1;
+
+    // Element stiffness in internal order; it must be symmetric and finite.
+    fine_lambda_bound = prepare_element_stiffness(KE_unitE, NQ, D, E::kPerm, o.block_jacobi, KE.data());
+    for (int qn = 0; qn < NQ; ++qn)
+      for (int t = 0; t < NB; ++t)
+        KEblock[NB * qn + t] = KE[(D * qn + kBlock.row[t]) * NE + D * qn + kBlock.col[t]];
+
+    // Every large array is zeroed by all threads: its first touch (page faults, the kernel's
+    // page clearing) is most of the construction time of a large grid.
+    auto zero = [&](auto& v, Index n) { zero_in_parallel(v, n, threads); };
+
+    // Levels.
+    const LevelPlan<D> plan = plan_levels(ne0, o);
+    nlev = int(plan.ne.size());
+    lev.resize(nlev);
+    for (int l = 0; l < nlev; ++l) {
+      Level<D>& L = lev[l];
+      L.g = E::make_grid(plan.ne[l]);
+      const Index nd = D * L.g.N;
+      const bool coarsest = l == nlev - 1;
+      zero(L.x, nd);
+      zero(L.b, nd);
+      zero(L.freemask, nd);
+      if (!coarsest) {
+        zero(L.res, nd);
+        zero(L.d, nd);
+        zero(L.t, nd);
+        zero(L.dinv, NB * L.g.N);
+        const Index ns = Index(NS) * D * D * L.g.N;
+        if (l > 0 && o.float_coarse_stencils) zero(L.Af, ns);
+        else if (l > 0 || E::fine_assembled(o)) zero(L.Ad, ns);
+        L.fac = plan.fac[l];
+      }
+      for (int qn = 0; qn < NQ; ++qn)
+        for (int a = 0; a < D; ++a) L.off[qn] += ((qn >> a) & 1) * L.g.stride[a];
+      for (int s = 0; s < NS; ++s)
+        for (int a = 0, w = 1; a < D; ++a, w *= 3) L.soff[s] += ((s / w) % 3 - 1) * L.g.stride[a];
+    }
+
+    // Transfer tables between level l and l + 1.
+    for (int l = 0; l + 1 < nlev; ++l) {
+      Level<D>& F = lev[l];
+      const Level<D>& Cl = lev[l + 1];
+      F.nchild = 0;
+      for_box<D>(F.fac, [&](const C& cc) {
+        const int c = F.nchild++;
+        F.child[c] = cc;
+        for (int qf = 0; qf < NQ; ++qf)
+          for (int qc = 0; qc < NQ; ++qc)
+            F.W[c * NQ * NQ + qf * NQ + qc] = child_node_weight(D, F.fac.data(), cc.data(), qf, qc);
+      });
+      for (int a = 0; a < D; ++a) F.tr[a] = make_axis_transfer(F.g.nn[a], Cl.g.nn[a], F.fac[a]);
+      zero(F.tbuf, Cl.g.columns() * D * F.g.nn[0]);
+      F.rbuf.assign(std::size_t(threads) * D * F.g.nn[0], 0.0);
+    }
+
+    // Fine level: element moduli, fixed dofs, CG vectors.
+    Level<D>& L0 = lev[0];
+    const Grid<D>& g0 = L0.g;
+    const Index nd = D * g0.N;
+    zero(Ep, g0.eslots);
+    zero(elem_fixed, g0.eslots);
+    zero(u, nd);
+    zero(p, nd);
+    zero(q, nd);
+    zero(f, nd);
+    for_box<D>(g0.nn, [&](const C& c) {
+      const Index ext_node = external_node(c);
+      for (int d = 0; d < D; ++d) {
+        const Index i = d * g0.N + g0.node(c);
+        if (fixed_dof[D * ext_node + d]) fixed.push_back(i);
+        else L0.freemask[i] = 1.0;
+      }
+    });
+    for_box<D>(g0.ne, [&](const C& c) {
+      bool any = false;
+      for (int qn = 0; qn < NQ; ++qn)
+        for (int d = 0; d < D; ++d) any = any || L0.freemask[d * g0.N + g0.node(c) + L0.off[qn]] == 0.0;
+      elem_fixed[g0.element(c)] = any;
+    });
+
+    // Level-1 element matrices of unconstrained children: M_c = P_c^T KE P_c.
+    if (nlev >= 2) {
+      M.assign(std::size_t(NQ) * NK, 0.0);
+      std::array<double, NK> T{};
+      for (int c = 0; c < L0.nchild; ++c) E::galerkin(KE.data(), L0.W.data() + c * NQ * NQ, M.data() + c * NK, T.data());
+    }
+
+    // Coarsest level.
+    const Level<D>& Lc = lev[nlev - 1];
+    border = make_band_order(Lc.g);
+    band = BandCholesky(border.dofs, border.bw);
+    bandvec.assign(border.dofs, 0.0);
+
+    // Thread plans and scratch.
+    fine_plan = make_slab_plan<D>(g0.ne, threads, /*allow_axis0=*/false, g0.elements_real(), E::kSerialBelow.nodes);
+    top_plan = make_slab_plan<D>(Lc.g.ne, E::kParallelGalerkin ? threads : 1, /*allow_axis0=*/true,
+                                 g0.elements_real(), E::kSerialBelow.nodes);
+    scratch.assign(std::size_t(std::max(fine_plan.threads, top_plan.threads)) * (nlev + 1) * NK, 0.0);
+  }
+
+  // Index of fine node c in the caller's numbering (top88 / top3d: rows fastest, then x, then z).
+  Index external_node(const C& c) const {
+    const Grid<D>& g = lev[0].g;
+    Index n = 0, w = 1;
+    for (int a = 0; a < D; ++a, w *= g.nn[a - 1]) n += c[a] * w;
+    return n;
+  }
+
+  // Vector helpers: f(i) on [0, n) entries; f(lo, hi) on the node slots [begin, end) of level l.
+  template <typename F>
+  void for_entries(Index n, F&& fn) const {
+    parallel_for(n, threads, E::kSerialBelow.entries, fn);
+  }
+  template <typename F>
+  void ranges(int l, F&& fn) const {
+    const Grid<D>& g = lev[l].g;
+    parallel_chunks(g.end - g.begin, threads, E::kSerialBelow.slots, [&](Index lo, Index hi) {
+      fn(g.begin + lo, g.begin + hi);
+      return 0.0;
+    });
+  }
+  template <typename F>
+  void for_nodes(int l, F&& fn) const {
+    const Grid<D>& g = lev[l].g;
+    parallel_for(g.end - g.begin, threads, E::kSerialBelow.slots, [&](Index t) { fn(g.begin + t); });
+  }
+  // f(col, c) for every node column of level l (c: its coordinates, c[0] = 0).
+  template <typename F>
+  void for_columns(const Grid<D>& g, F&& fn) const {
+    const Index n = g.columns();
+    if (threads <= 1 || g.nodes_real() <= E::kSerialBelow.nodes) {
+      for (Index col = 0; col < n; ++col) fn(col, column_coords<D>(col, g.nn));
+      return;
+    }
+#ifdef _OPENMP
+#pragma omp parallel for num_threads(threads) schedule(static)
+#endif
+    for (Index col = 0; col < n; ++col) fn(col, column_coords<D>(col, g.nn));
+  }
+
+  // -------------------------------------------------------------------------------------------
+  // 3. Per-solve set-up: moduli, Galerkin operators, diagonals, coarsest factorisation,
+  //    eigenvalue estimates.
+  // -------------------------------------------------------------------------------------------
+
+  void load_moduli(const Eigen::VectorXd& Ev) {
+    const Grid<D>& g = lev[0].g;
+    const Index ncol = g.elements_real() / g.ne[0];
+    for (Index col = 0; col < ncol; ++col) {
+      const double* src = Ev.data() + col * g.ne[0];
+      std::copy(src, src + g.ne[0], Ep.data() + g.element(column_coords<D>(col, g.ne)));
+    }
+  }
+
+  void fine_element_matrix(const C& c, double* K) const {
+    const Level<D>& L0 = lev[0];
+    const Index e = L0.g.element(c);
+    const double Ee = Ep[e];
+    for (int t = 0; t < NK; ++t) K[t] = Ee * KE[t];
+    if (!elem_fixed[e]) return;
+    const Index n0 = L0.g.node(c);
+    double m[NE];
+    for (int qn = 0; qn < NQ; ++qn)
+      for (int d = 0; d < D; ++d) m[D * qn + d] = L0.freemask[d * L0.g.N + n0 + L0.off[qn]];
+    for (int r = 0; r < NE; ++r)
+      for (int cc = 0; cc < NE; ++cc) K[r * NE + cc] *= m[r] * m[cc];
+  }
+
+  // Galerkin element matrix of element c of level l into S[l*NK], recursively from its children
+  // (scattering each child into its level's stencil on the way).
+  void build_element(int l, const C& c, double* S) {
+    double* K = S + std::size_t(l) * NK;
+    double* T = S + std::size_t(nlev) * NK;
+    if (l == 0) {
+      fine_element_matrix(c, K);
+      return;
+    }
+    std::fill(K, K + NK, 0.0);
+    const Level<D>& F = lev[l - 1];
+    for (int ch = 0; ch < F.nchild; ++ch) {
+      C cc{};
+      bool inside = true;
+      for (int a = 0; a < D; ++a) {
+        cc[a] = c[a] * F.fac[a] + F.child[ch][a];
+        inside = inside && cc[a] < F.g.ne[a];
+      }
+      if (!inside) continue;  // overhang
+      if (l == 1 && !elem_fixed[F.g.element(cc)]) {
+        E::axpy(Ep[F.g.element(cc)], M.data() + ch * NK, K);
+        continue;
+      }
+      build_element(l - 1, cc, S);
+      const double* Kc = S + std::size_t(l - 1) * NK;
+      if (l >= 2) scatter_stencil(l - 1, cc, Kc);
+      E::galerkin(Kc, F.W.data() + ch * NQ * NQ, K, T);
+    }
+    // Exact symmetry, so that the stored operator (float or double) is exactly symmetric.
+    for (int r = 0; r < NE; ++r)
+      for (int cc = r + 1; cc < NE; ++cc) {
+        const double s = 0.5 * (K[r * NE + cc] + K[cc * NE + r]);
+        K[r * NE + cc] = K[cc * NE + r] = s;
+      }
+  }
+
+  void scatter_stencil(int l, const C& c, const double* K) {
+    Level<D>& L = lev[l];
+    const Index N = L.g.N;
+    const Index n0 = L.g.node(c);
+    for (int qa = 0; qa < NQ; ++qa) {
+      const Index na = n0 + L.off[qa];
+      for (int qb = 0; qb < NQ; ++qb) {
+        int s = 0;
+        for (int a = 0, w = 1; a < D; ++a, w *= 3) s += (((qb >> a) & 1) - ((qa >> a) & 1) + 1) * w;
+        for (int a = 0; a < D; ++a)
+          for (int b = 0; b < D; ++b) {
+            const double v = K[(D * qa + a) * NE + D * qb + b];
+            const Index idx = (Index(s) * D * D + a * D + b) * N + na;
+            if (!L.Af.empty()) L.Af[idx] += float(v);
+            else L.Ad[idx] += v;
+          }
+      }
+    }
+  }
+
+  void scatter_band(const C& c, const double* K) {
+    int rows[NE];
+    for (int qn = 0; qn < NQ; ++qn) {
+      C cn = c;
+      for (int a = 0; a < D; ++a) cn[a] += (qn >> a) & 1;
+      const int base = border.index(cn);
+      for (int d = 0; d < D; ++d) rows[D * qn + d] = base + d;
+    }
+    for (int r = 0; r < NE; ++r)
+      for (int cc = 0; cc < NE; ++cc)
+        if (rows[r] >= rows[cc]) band.add_lower(rows[r], rows[cc], K[r * NE + cc]);
+  }
+
+  void invert_blocks(int l) {
+    Level<D>& L = lev[l];
+    const Index N = L.g.N;
+    double* B = L.dinv.data();
+    const double* fm = L.freemask.data();
+    const bool scalar = !opt.block_jacobi;
+    for_nodes(l, [&](Index n) {
+      double m[D];
+      for (int a = 0; a < D; ++a) m[a] = fm[a * N + n];
+      E::invert_block(B, N, n, m, scalar);
+    });
+  }
+
+  void build_operators() {
+    // Zero the assembled operators.
+    for (Level<D>& L : lev) {
+      float* af = L.Af.data();
+      double* ad = L.Ad.data();
+      for_entries(Index(L.Af.size()), [&](Index n) { af[n] = 0.0f; });
+      for_entries(Index(L.Ad.size()), [&](Index n) { ad[n] = 0.0; });
+    }
+    band.zero();
+
+    // Galerkin operators, one coarsest element's tree at a time (slabs keep scatters race-free).
+    const int top = nlev - 1;
+    const Grid<D>& gc = lev[top].g;
+    run_slabs<D>(top_plan, gc.ne, [&](const C& lo, const C& hi) {
+      int tid = 0;
+#ifdef _OPENMP
+      tid = omp_in_parallel() ? omp_get_thread_num() : 0;
+#endif
+      double* S = scratch.data() + std::size_t(tid) * (nlev + 1) * NK;
+      C n{};
+      for (int a = 0; a < D; ++a) n[a] = hi[a] - lo[a];
+      for_box<D>(n, [&](const C& r) {
+        C c{};
+        for (int a = 0; a < D; ++a) c[a] = lo[a] + r[a];
+        build_element(top, c, S);
+        scatter_band(c, S + std::size_t(top) * NK);
+      });
+    });
+    if (top > 0 && lev[0].has_stencil()) {  // optional assembled fine operator
+      double* S = scratch.data();
+      for_box<D>(lev[0].g.ne, [&](const C& c) {
+        fine_element_matrix(c, S);
+        scatter_stencil(0, c, S);
+      });
+    }
+
+    // Diagonal blocks and free masks of the middle levels (a dof whose row is exactly 0 is fixed).
+    for (int l = 1; l < top; ++l) {
+      Level<D>& L = lev[l];
+      const Index N = L.g.N;
+      double* B = L.dinv.data();
+      double* fm = L.freemask.data();
+      const float* af = L.Af.empty() ? nullptr : L.Af.data();
+      const double* ad = L.Ad.empty() ? nullptr : L.Ad.data();
+      for_nodes(l, [&](Index n) {
+        for (int t = 0; t < NB; ++t) {
+          const Index c = ((NS / 2) * D * D + kBlock.row[t] * D + kBlock.col[t]) * N + n;
+          B[t * N + n] = af ? double(af[c]) : ad[c];
+        }
+        for (int a = 0; a < D; ++a) fm[a * N + n] = B[a * N + n] > 0 ? 1.0 : 0.0;
+      });
+      invert_blocks(l);
+    }
+    if (top > 0) {
+      E::fine_diagonal(*this);
+      invert_blocks(0);
+    }
+
+    // Coarsest: rows that are exactly 0 (all fine images fixed) become identity rows. (If the
+    // coarsest is the fine grid, its mask stays the user's fixed dofs, which are those rows.)
+    Level<D>& Lc = lev[top];
+    for_box<D>(gc.nn, [&](const C& c) {
+      for (int d = 0; d < D; ++d) {
+        const int r = border.index(c) + d;
+        const bool free_dof = band.diagonal(r) > 0;
+        if (!free_dof) band.set_diagonal(r, 1.0);
+        if (top > 0) Lc.freemask[d * gc.N + gc.node(c)] = free_dof ? 1.0 : 0.0;
+      }
+    });
+    pivots_replaced = band.factorize();
+  }
+
+  void apply_dinv(int l, const double* r, double* z) const {
+    const Level<D>& L = lev[l];
+    const Index N = L.g.N;
+    const double* B = L.dinv.data();
+    for_nodes(l, [&](Index n) { E::block_mul(B, N, n, r, z); });
+  }
+
+  void estimate_eigenvalues() {
+    for (int l = 0; l + 1 < nlev; ++l) {
+      Level<D>& L = lev[l];
+      // Fine level: the element bound lambda_max(D^-1 A) <= max_e lambda_max(D_e^-1 KE_e) (A and D
+      // are sums of element terms E_e KE and E_e D_e; masking fixed dofs takes principal
+      // submatrices, which can only lower it), independent of E: no Lanczos needed.
+      // Coarse levels: 10 Lanczos steps, times 1.1.
+      if (l == 0) {
+        L.hi = fine_lambda_bound;
+      } else {
+        L.hi = kLambdaSafety * lanczos_lambda_max(
+                                   D * L.g.N, kLanczosSteps, L.res.data(), L.d.data(), L.t.data(), L.x.data(),
+                                   L.freemask.data(), threads, E::kSerialBelow.entries,
+                                   [&](const double* x, double* y) { apply(l, x, y); },
+                                   [&](const double* r, double* z) { apply_dinv(l, r, z); });
+      }
+      L.lo = L.hi / opt.chebyshev_ratio;
+    }
+  }
+
+  void set_moduli(const Eigen::VectorXd& Ev) {
+    const auto t0 = Clock::now();
+    check_moduli(Ev, Grid<D>{internal(nel_ext)}.elements_real(), rule("", "*").c_str());
+    load_moduli(Ev);
+    build_operators();
+    estimate_eigenvalues();
+    setup_seconds = std::chrono::duration<double>(Clock::now() - t0).count();
+    moduli_set = true;
+  }
+
+  // -------------------------------------------------------------------------------------------
+  // 4. Operators, smoother, transfers, V-cycle.
+  // -------------------------------------------------------------------------------------------
+
+  void apply(int l, const double* x, double* y) {
+    if (lev[l].has_stencil()) E::apply_stencil(*this, l, x, y);
+    else E::apply_fine(*this, x, y);
+  }
+
+  // Chebyshev smoothing of A x = b on level l (Saad, Iterative Methods for Sparse Linear Systems,
+  // 2nd ed., Alg. 12.1, preconditioned by D^-1). res holds b - A x on entry unless x_zero, and on
+  // exit if need_residual.
+  void smooth(int l, bool x_zero, bool need_residual) {
+    Level<D>& L = lev[l];
+    const Index N = L.g.N;
+    double *x = L.x.data(), *res = L.res.data(), *d = L.d.data(), *t = L.t.data();
+    const double* b = L.b.data();
+    const double* B = L.dinv.data();
+    const double theta = 0.5 * (L.hi + L.lo), delta = 0.5 * (L.hi - L.lo), sigma = theta / delta;
+    double rho = 1.0 / sigma;
+    // d = D^-1 res / theta; x += d (x = d when starting from 0).
+    ranges(l, [&](Index lo, Index hi) { E::cheb_first(B, b, res, d, x, N, lo, hi, theta, x_zero); });
+    const int k = opt.smoother_degree;
+    for (int it = 1; it <= k; ++it) {
+      if (it == k && !need_residual) break;
+      apply(l, d, t);
+      if (it == k) {
+        ranges(l, [&](Index lo, Index hi) { correct_n(res, t, nullptr, nullptr, N, D, lo, hi); });
+        break;
+      }
+      const double rho_new = 1.0 / (2.0 * sigma - rho);
+      const double c1 = rho_new * rho, c2 = 2.0 * rho_new / delta;
+      ranges(l, [&](Index lo, Index hi) { E::cheb_step(B, t, res, d, x, N, lo, hi, c1, c2); });
+      rho = rho_new;
+    }
+  }
+
+  // b_coarse = mask * P^T res, separably: per coarse column, first the weighted sum of its fine
+  // columns (up to 3 per axis), whole columns at a time (contiguous: vectorised), then down the
+  // rows (up to three fine rows per coarse row).
+  void restrict_residual(int l) {
+    Level<D>& F = lev[l];
+    Level<D>& Cl = lev[l + 1];
+    const Grid<D>&gf = F.g, &gc = Cl.g;
+    const double* r = F.res.data();
+    double* b = Cl.b.data();
+    const double* fm = Cl.freemask.data();
+    const int nf0 = gf.nn[0];
+    const AxisTransfer& tj = F.tr[0];
+    for_columns(gc, [&](Index, const C& cc) {
+      int tid = 0;
+#ifdef _OPENMP
+      tid = omp_in_parallel() ? omp_get_thread_num() : 0;
+#endif
+      double* col = F.rbuf.data() + std::size_t(tid) * D * nf0;
+      // The fine columns of this coarse column: every combination of children along axes >= 1.
+      C cnt{};
+      cnt[0] = 1;
+      for (int a = 1; a < D; ++a) cnt[a] = F.tr[a].rcount[cc[a]];
+      bool first = true;
+      for_box<D>(cnt, [&](const C& t) {
+        C fc{};
+        double w = 1;
+        for (int a = D - 1; a >= 1; --a) {
+          fc[a] = F.tr[a].rf[3 * cc[a] + t[a]];
+          w = a == D - 1 ? F.tr[a].rw[3 * cc[a] + t[a]] : w * F.tr[a].rw[3 * cc[a] + t[a]];
+        }
+        const Index n0 = gf.node(fc);
+        for (int d = 0; d < D; ++d) {
+          double* c = col + d * nf0;
+          const double* rs = r + d * gf.N + n0;
+          if (first)
+            for (int j = 0; j < nf0; ++j) c[j] = w * rs[j];
+          else
+            for (int j = 0; j < nf0; ++j) c[j] += w * rs[j];
+        }
+        first = false;
+      });
+      const Index m0 = gc.node(cc);
+      for (int J = 0; J < gc.nn[0]; ++J) {
+        double s[D] = {};
+        for (int t = 0; t < tj.rcount[J]; ++t) {
+          const int fj = tj.rf[3 * J + t];
+          const double w = tj.rw[3 * J + t];
+          for (int d = 0; d < D; ++d) s[d] += w * col[d * nf0 + fj];
+        }
+        const Index m = m0 + J;
+        for (int d = 0; d < D; ++d) b[d * gc.N + m] = s[d] * fm[d * gc.N + m];
+      }
+    });
+  }
+
+  // t = mask * P x_coarse; x += t; res -= A t. P separably: every coarse column interpolated down
+  // the fine rows once (tbuf), then each fine column is the weighted sum of its (up to 2^(D-1))
+  // parent columns, contiguous and vectorised.
+  void prolong_add(int l) {
+    constexpr int NP = 1 << (D - 1);  // parent columns of a fine column
+    Level<D>& F = lev[l];
+    const Level<D>& Cl = lev[l + 1];
+    const Grid<D>&gf = F.g, &gc = Cl.g;
+    const double* xc = Cl.x.data();
+    double* t = F.t.data();
+    const double* fm = F.freemask.data();
+    const int nf0 = gf.nn[0];
+    double* cb = F.tbuf.data();
+    const AxisTransfer& tj = F.tr[0];
+    const int *pj0 = tj.pc0.data(), *pj1 = tj.pc1.data();
+    const double *wj0 = tj.pw0.data(), *wj1 = tj.pw1.data();
+    for_columns(gc, [&](Index cc, const C& c) {
+      for (int d = 0; d < D; ++d) {
+        const double* x = xc + d * gc.N + gc.node(c);
+        double* o = cb + (std::size_t(cc) * D + d) * nf0;
+        for (int j = 0; j < nf0; ++j) o[j] = wj0[j] * x[pj0[j]] + wj1[j] * x[pj1[j]];
+      }
+    });
+    for_columns(gf, [&](Index, const C& c) {
+      // Parent p: bit a-1 of p picks pc0 or pc1 along axis a >= 1; weight = product over axes.
+      std::array<Index, NP> pcol{};
+      std::array<double, NP> pw{};
+      for (int pp = 0; pp < NP; ++pp) {
+        Index idx = 0, stride = 1;
+        double w = 1;
+        for (int a = D - 1; a >= 1; --a) {
+          const bool one = (pp >> (a - 1)) & 1;
+          const double wa = one ? F.tr[a].pw1[c[a]] : F.tr[a].pw0[c[a]];
+          w = a == D - 1 ? wa : w * wa;
+        }
+        for (int a = 1; a < D; ++a) {
+          const bool one = (pp >> (a - 1)) & 1;
+          idx += (one ? F.tr[a].pc1[c[a]] : F.tr[a].pc0[c[a]]) * stride;
+          stride *= gc.nn[a];
+        }
+        pcol[pp] = idx;
+        pw[pp] = w;
+      }
+      const Index n0 = gf.node(c);
+      for (int d = 0; d < D; ++d) {
+        const double* a[NP];
+        for (int pp = 0; pp < NP; ++pp) a[pp] = cb + (std::size_t(pcol[pp]) * D + d) * nf0;
+        double* td = t + d * gf.N + n0;
+        const double* md = fm + d * gf.N + n0;
+        for (int j = 0; j < nf0; ++j) {
+          double s = pw[0] * a[0][j];
+#pragma GCC unroll 4
+          for (int pp = 1; pp < NP; ++pp) s += pw[pp] * a[pp][j];
+          td[j] = s * md[j];
+        }
+      }
+    });
+    double* d = F.d.data();
+    apply(l, t, d);
+    double *x = F.x.data(), *res = F.res.data();
+    ranges(l, [&](Index lo, Index hi) { correct_n(res, d, x, t, gf.N, D, lo, hi); });
+  }
+
+  void coarse_solve() {
+    Level<D>& Cl = lev[nlev - 1];
+    const Grid<D>& g = Cl.g;
+    for_box<D>(g.nn, [&](const C& c) {
+      const int r = border.index(c);
+      const Index n = g.node(c);
+      for (int d = 0; d < D; ++d) bandvec[r + d] = Cl.b[d * g.N + n] * Cl.freemask[d * g.N + n];
+    });
+    band.solve(bandvec.data());
+    for_box<D>(g.nn, [&](const C& c) {
+      const int r = border.index(c);
+      const Index n = g.node(c);
+      for (int d = 0; d < D; ++d) Cl.x[d * g.N + n] = bandvec[r + d] * Cl.freemask[d * g.N + n];
+    });
+  }
+
+  void vcycle(int l) {
+    if (l == nlev - 1) {
+      coarse_solve();
+      return;
+    }
+    smooth(l, /*x_zero=*/true, /*need_residual=*/true);
+    restrict_residual(l);
+    vcycle(l + 1);
+    prolong_add(l);
+    smooth(l, /*x_zero=*/false, /*need_residual=*/false);
+  }
+
+  // -------------------------------------------------------------------------------------------
+  // 5. CG.
+  // -------------------------------------------------------------------------------------------
+
+  // Copies between the caller's dof vector and the internal layout (fixed dofs 0).
+  template <typename F>
+  void for_fine_nodes(F&& fn) const {
+    const Grid<D>& g = lev[0].g;
+    for_columns(g, [&](Index, const C& c0) {
+      C c = c0;
+      for (c[0] = 0; c[0] < g.nn[0]; ++c[0]) fn(D * external_node(c), g.node(c));
+    });
+  }
+
+  MgcgStats solve(const Eigen::VectorXd& fext, Eigen::VectorXd& uext) {
+    const auto t0 = Clock::now();
+    if (!moduli_set) throw InputError("mgcg: solve(f, u) before set_moduli(E)");
+    const Index nd_ext = ndof(nel_ext);
+    const bool warm = check_rhs(fext, nd_ext, (std::to_string(D) + "*" + rule("+1", "*")).c_str(), uext);
+
+    MgcgStats st;
+    st.levels = nlev;
+    st.coarse_pivots_replaced = pivots_replaced;
+    st.setup_seconds = setup_seconds;
+
+    // Load f and u into the internal layout.
+    const Grid<D>& g = lev[0].g;
+    const Index nd = D * g.N;
+    const double* fm = lev[0].freemask.data();
+    std::fill(u.begin(), u.end(), 0.0);
+    std::fill(f.begin(), f.end(), 0.0);
+    for_fine_nodes([&](Index ext, Index n) {
+      for (int d = 0; d < D; ++d) {
+        f[d * g.N + n] = fext[ext + d] * fm[d * g.N + n];
+        if (warm) u[d * g.N + n] = uext[ext + d] * fm[d * g.N + n];
+      }
+    });
+
+    const double fnorm = std::sqrt(E::norm2(f.data(), nd, threads));
+    if (fnorm == 0) {
+      uext.setZero(nd_ext);
+      st.converged = true;
+      st.solve_seconds = std::chrono::duration<double>(Clock::now() - t0).count();
+      return st;
+    }
+    // Preconditioned CG (mg/common.hpp), r = lev[0].b, z = lev[0].x.
+    const double tol = opt.rtol * fnorm;
+    const PcgResult cg = pcg(
+        nd, u.data(), f.data(), lev[0].b.data(), lev[0].x.data(), p.data(), q.data(), tol, opt.max_iterations,
+        threads, E::kSerialBelow.entries, [&](const double* x, double* y) { apply(0, x, y); }, [&]() { vcycle(0); });
+    st.iterations = cg.iterations;
+    st.relative_residual = cg.rnorm / fnorm;
+    st.converged = cg.rnorm <= tol;
+
+    // Write u back in the caller's layout.
+    uext.resize(nd_ext);
+    for_fine_nodes([&](Index ext, Index n) {
+      for (int d = 0; d < D; ++d) uext[ext + d] = u[d * g.N + n];
+    });
+    st.solve_seconds = std::chrono::duration<double>(Clock::now() - t0).count();
+    return st;
+  }
+};
+
+}  // namespace blue::topopt::mg
+
+namespace blue::topopt {
+
+// The public members of MgcgSolver<Dim> (mgcg.hpp), instantiated by mgcg_quad4.cpp and
+// mgcg_hex8.cpp after their Element<Dim>.
+
+template <int Dim>
+struct MgcgSolver<Dim>::Impl : mg::Multigrid<Dim> {
+  using mg::Multigrid<Dim>::Multigrid;
+};
+
+template <int Dim>
+MgcgSolver<Dim>::MgcgSolver(const std::array<int, Dim>& nel, const ElementMatrix& KE_unitE,
+                            const std::vector<char>& fixed_dof, const Options& options) {
+  using MG = mg::Multigrid<Dim>;
+  MG::check_dims(nel);
+  mg::check_options(options);
+  const std::size_t nd = std::size_t(MG::ndof(nel));
+  if (fixed_dof.size() != nd) {
+    std::ostringstream m;
+    m << "mgcg fixed_dof: size " << fixed_dof.size() << ", expected " << Dim << "*" << MG::rule("+1", "*")
+      << " = " << nd;
+    throw InputError(m.str());
+  }
+  std::string grid = "mgcg grid ";
+  for (int a = 0; a < Dim; ++a) grid += (a ? "x" : "") + std::to_string(nel[a]);
+  mg::check_memory(estimate_memory_bytes(nel, options), grid);
+  impl_ = std::make_unique<Impl>(nel, KE_unitE.data(), fixed_dof, options);
+}
+
+template <int Dim>
+MgcgSolver<Dim>::~MgcgSolver() = default;
+template <int Dim>
+MgcgSolver<Dim>::MgcgSolver(MgcgSolver&&) noexcept = default;
+template <int Dim>
+MgcgSolver<Dim>& MgcgSolver<Dim>::operator=(MgcgSolver&&) noexcept = default;
+
+template <int Dim>
+int MgcgSolver<Dim>::levels() const {
+  return impl_->nlev;
+}
+template <int Dim>
+int MgcgSolver<Dim>::threads() const {
+  return impl_->threads;
+}
+
+template <int Dim>
+std::array<int, Dim> MgcgSolver<Dim>::level_elements(int l) const {
+  require(l >= 0 && l < impl_->nlev, "mgcg level", l, "", "must be in 0..levels()-1");
+  return Impl::internal(impl_->lev[l].g.ne);  // the swap of axes 0 and 1 is its own inverse
+}
+
+template <int Dim>
+std::size_t MgcgSolver<Dim>::estimate_memory_bytes(const std::array<int, Dim>& nel, const Options& options) {
+  return Impl::estimate_memory_bytes(nel, options);
+}
+
+template <int Dim>
+MgcgStats MgcgSolver<Dim>::solve(const Eigen::VectorXd& E_element, const Eigen::VectorXd& fext,
+                                 Eigen::VectorXd& uext) {
+  const auto t0 = Impl::Clock::now();
+  const std::array<int, Dim>& nel = impl_->nel_ext;
+  mg::check_solve_inputs(E_element, mg::Grid<Dim>{nel}.elements_real(), Impl::rule("", "*").c_str(), fext,
+                         Impl::ndof(nel), (std::to_string(Dim) + "*" + Impl::rule("+1", "*")).c_str(), uext);
+  set_moduli(E_element);
+  MgcgStats st = solve(fext, uext);
+  st.solve_seconds = std::chrono::duration<double>(Impl::Clock::now() - t0).count();
+  return st;
+}
+
+template <int Dim>
+void MgcgSolver<Dim>::set_moduli(const Eigen::VectorXd& E_element) {
+  impl_->set_moduli(E_element);
+}
+
+template <int Dim>
+MgcgStats MgcgSolver<Dim>::solve(const Eigen::VectorXd& fext, Eigen::VectorXd& uext) {
+  return impl_->solve(fext, uext);
+}
+
+}  // namespace blue::topopt
