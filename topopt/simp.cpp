@@ -135,12 +135,12 @@ class SimpModel {
   // (top99neo's rule; equal to top88's x = volfrac when nothing is passive).
   Eigen::VectorXd initial_design() const {
     const Eigen::Index nel = g_.element_count();
-    const double target = opt_.volfrac * static_cast<double>(nel) - static_cast<double>(n_solid_);
-    const double x0 = n_active_ > 0 ? std::clamp(target / static_cast<double>(n_active_), 0.0, 1.0) : 0.0;
+    const double x0 = initial_design_value(opt_, static_cast<double>(nel), static_cast<double>(n_solid_),
+                                           static_cast<double>(n_active_));
     Eigen::VectorXd x(nel);
     for (Eigen::Index e = 0; e < nel; ++e) {
       const signed char s = passive_[static_cast<std::size_t>(e)];
-      x[e] = s > 0 ? 1.0 : (s < 0 ? 0.0 : (n_solid_ == 0 && n_active_ == nel ? opt_.volfrac : x0));
+      x[e] = s > 0 ? 1.0 : (s < 0 ? 0.0 : x0);
     }
     return x;
   }
@@ -254,7 +254,107 @@ double max_change(const Eigen::VectorXd& a, const Eigen::VectorXd& b) {
   return a.size() ? (a - b).cwiseAbs().maxCoeff() : 0.0;
 }
 
+// The loop's steps on one process: SimpModel on the design x and densities xPhys (the caller's).
+class LocalSteps final : public SimpSteps {
+ public:
+  LocalSteps(SimpModel& m, const SimpOptions& o, Eigen::VectorXd& x, Eigen::VectorXd& xPhys)
+      : m_(m), x_(x), xPhys_(xPhys), vol_target_(o.volfrac * static_cast<double>(x.size())) {
+    oc_.move = o.move;
+  }
+  double analyse() override { return m_.analyse(xPhys_, dc_); }
+  void chain(double beta) override { m_.chain(x_, beta, dc_); }
+  double update() override {
+    oc_update(x_, dc_, m_.dv(), m_.active(), m_.volume_offset(), vol_target_, oc_, xnew_, work_);
+    const double change = max_change(xnew_, x_);
+    x_.swap(xnew_);
+    return change;
+  }
+  void physical(double beta) override { m_.physical(x_, beta, xPhys_); }
+  double mean_density() override { return xPhys_.mean(); }
+  int linear_iterations() const override { return m_.last_linear_iterations(); }
+  const Eigen::VectorXd& dc() const { return dc_; }
+
+ private:
+  SimpModel& m_;
+  Eigen::VectorXd &x_, &xPhys_;
+  Eigen::VectorXd dc_, xnew_;
+  double vol_target_ = 0;
+  OcSettings oc_;
+  OcWorkspace work_;
+};
+
+// Appends one line to the history (and tells the caller).
+void log_iteration(SimpResult& r, const IterationCallback& on_iteration, SimpSteps& m, int loop, double c,
+                   double change, double beta, double seconds) {
+  IterationRecord it;
+  it.iteration = loop;
+  it.compliance = c;
+  it.volume_fraction = m.mean_density();
+  it.change = change;
+  it.beta = beta;
+  it.seconds = seconds;
+  it.linear_iterations = m.linear_iterations();
+  r.history.push_back(it);
+  if (on_iteration) on_iteration(it);
+}
+
 }  // namespace
+
+double initial_design_value(const SimpOptions& o, double nel, double n_solid, double n_active) {
+  if (n_solid == 0 && n_active == nel) return o.volfrac;
+  const double target = o.volfrac * nel - n_solid;
+  return n_active > 0 ? std::clamp(target / n_active, 0.0, 1.0) : 0.0;
+}
+
+double run_oc_loop(SimpSteps& m, const SimpOptions& options, double beta, const IterationCallback& on_iteration,
+                   SimpResult& r) {
+  const bool heaviside = options.filter == FilterKind::heaviside;
+  int loop = 0, loop_beta = 0;
+  double change = 1.0;
+  // START ITERATION (top88's while loop).
+  for (;;) {
+    const bool done = change <= options.tolx && (!heaviside || beta >= options.beta_max);
+    if (done) { r.converged = true; r.stop_reason = "change <= tolx"; break; }
+    if (loop >= options.max_iterations) { r.stop_reason = "max_iterations"; break; }
+    const Clock::time_point t_it = Clock::now();
+    ++loop;
+    ++loop_beta;
+    // 1-3) FE analysis, objective and sensitivities w.r.t. xPhys.
+    const double c = m.analyse();
+    // 4) Filtering / modification of sensitivities.
+    m.chain(beta);
+    // 5) OC update with bisection on the volume, then the new physical densities.
+    change = m.update();
+    m.physical(beta);
+    // 6) Log, and beta continuation (top88 ft = 3's rule).
+    log_iteration(r, on_iteration, m, loop, c, change, beta, since(t_it));
+    if (heaviside && beta < options.beta_max && (loop_beta >= options.beta_interval || change <= options.tolx)) {
+      beta = std::min(2 * beta, options.beta_max);
+      loop_beta = 0;
+      change = 1.0;
+      m.physical(beta);
+    }
+  }
+  return beta;
+}
+
+void finish_loop(SimpSteps& m, double loop_seconds, SimpResult& r) {
+  r.iterations = static_cast<int>(r.history.size());
+  // max_iterations = 0: the initial design, analysed once.
+  r.compliance = r.history.empty() ? m.analyse() : r.history.back().compliance;
+  r.volume_fraction = m.mean_density();
+  long linear_total = 0;
+  for (const IterationRecord& it : r.history) linear_total += it.linear_iterations;
+  r.seconds_per_iteration = r.iterations > 0 ? loop_seconds / r.iterations : 0.0;
+  r.linear_iterations = r.iterations > 0 ? static_cast<double>(linear_total) / r.iterations : 0.0;
+}
+
+std::string method_note(const SimpOptions& o, double emin_ratio, const std::string& solver) {
+  char b[512];
+  std::snprintf(b, sizeof b, "modified SIMP, p = %g, Emin = %g E0; filter %s (rmin = %.4g elements); optimizer %s; solver %s",
+                o.penal, emin_ratio, to_string(o.filter), o.rmin, to_string(o.optimizer), solver.c_str());
+  return b;
+}
 
 void check_feasible(const Problem& p, const SimpOptions& o) {
   const std::vector<signed char> s = passive_elements(p);
@@ -308,59 +408,12 @@ SimpResult run_simp(const Problem& problem, const SimpOptions& options, const It
   Eigen::VectorXd x = m.initial_design();
   Eigen::VectorXd xPhys = x;
   if (heaviside || m.has_am_filter()) m.physical(x, beta, xPhys);  // (top88: xPhys = x)
-  Eigen::VectorXd dc, xnew;
-  const double vol_target = options.volfrac * nel;
+  LocalSteps steps(m, options, x, xPhys);
   r.setup_seconds = since(t_start);
   const Clock::time_point t_loop = Clock::now();
-  int loop = 0;
-  long linear_total = 0;
-  double change = 1.0;
-
-  auto record = [&](double c, double ch, double secs) {
-    IterationRecord it;
-    it.iteration = loop;
-    it.compliance = c;
-    it.volume_fraction = xPhys.mean();
-    it.change = ch;
-    it.beta = beta;
-    it.seconds = secs;
-    it.linear_iterations = m.last_linear_iterations();
-    linear_total += it.linear_iterations;
-    r.history.push_back(it);
-    if (on_iteration) on_iteration(it);
-  };
 
   if (options.optimizer == OptimizerKind::oc) {
-    // START ITERATION (top88's while loop).
-    int loop_beta = 0;
-    OcSettings oc;
-    oc.move = options.move;
-    OcWorkspace oc_work;
-    for (;;) {
-      const bool done = change <= options.tolx && (!heaviside || beta >= options.beta_max);
-      if (done) { r.converged = true; r.stop_reason = "change <= tolx"; break; }
-      if (loop >= options.max_iterations) { r.stop_reason = "max_iterations"; break; }
-      const Clock::time_point t_it = Clock::now();
-      ++loop;
-      ++loop_beta;
-      // 1-3) FE analysis, objective and sensitivities w.r.t. xPhys.
-      const double c = m.analyse(xPhys, dc);
-      // 4) Filtering / modification of sensitivities.
-      m.chain(x, beta, dc);
-      // 5) OC update with bisection on the volume, then the new physical densities.
-      oc_update(x, dc, m.dv(), m.active(), m.volume_offset(), vol_target, oc, xnew, oc_work);
-      change = max_change(xnew, x);
-      x.swap(xnew);
-      m.physical(x, beta, xPhys);
-      // 6) Log, and beta continuation (top88 ft = 3's rule).
-      record(c, change, since(t_it));
-      if (heaviside && beta < options.beta_max && (loop_beta >= options.beta_interval || change <= options.tolx)) {
-        beta = std::min(2 * beta, options.beta_max);
-        loop_beta = 0;
-        change = 1.0;
-        m.physical(x, beta, xPhys);
-      }
-    }
+    beta = run_oc_loop(steps, options, beta, on_iteration, r);
   } else {
     // MMA / CCSAQ: NLopt calls the same steps 1-4 at every point it evaluates.
     const NloptAlgorithm alg = options.optimizer == OptimizerKind::mma ? NloptAlgorithm::mma : NloptAlgorithm::ccsaq;
@@ -381,15 +434,17 @@ SimpResult run_simp(const Problem& problem, const SimpOptions& options, const It
     double c_scale = NAN;
     Eigen::VectorXd xa_prev = xa;
     bool stopped_by_change = false;
+    int loop = 0;
     // Each call is one design iteration; "change" is measured from the previous evaluated point
     // (NLopt's inner trial points included), convergence by NLopt's xtol on accepted iterates.
     NloptObjective objective = [&](const Eigen::VectorXd& xv, Eigen::VectorXd& grad, bool& stop) {
       const Clock::time_point t_it = Clock::now();
       ++loop;
       for (Eigen::Index q = 0; q < na; ++q) x[act[static_cast<std::size_t>(q)]] = xv[q];
-      m.physical(x, beta, xPhys);
-      const double c = m.analyse(xPhys, dc);
-      m.chain(x, beta, dc);
+      steps.physical(beta);
+      const double c = steps.analyse();
+      steps.chain(beta);
+      const Eigen::VectorXd& dc = steps.dc();
       // Objective scaled so that its largest first-iteration gradient entry is 1 (MMA's
       // conservative terms are then of the same order as the linear ones).
       if (!std::isfinite(c_scale)) {
@@ -401,7 +456,7 @@ SimpResult run_simp(const Problem& problem, const SimpOptions& options, const It
       for (Eigen::Index q = 0; q < na; ++q) grad[q] = dc[act[static_cast<std::size_t>(q)]] / c_scale;
       const double ch = loop == 1 ? 1.0 : max_change(xv, xa_prev);
       xa_prev = xv;
-      record(c, ch, since(t_it));
+      log_iteration(r, on_iteration, steps, loop, c, ch, beta, since(t_it));
       if (loop >= options.max_iterations) stop = true;
       return c / c_scale;
     };
@@ -426,27 +481,12 @@ SimpResult run_simp(const Problem& problem, const SimpOptions& options, const It
   }
 
   // Results.
-  r.iterations = loop;
-  if (r.history.empty()) {  // max_iterations = 0: the initial design, analysed once
-    Eigen::VectorXd dc0;
-    r.compliance = m.analyse(xPhys, dc0);
-  } else {
-    r.compliance = r.history.back().compliance;
-  }
+  finish_loop(steps, since(t_loop), r);
   r.xPhys = xPhys;
-  r.volume_fraction = xPhys.mean();
   const double element_volume = g.is3d() ? g.h * g.h * g.h : g.h * g.h * problem.material.thickness;
   r.solid_volume = xPhys.sum() * element_volume;
-  r.seconds_per_iteration = loop > 0 ? since(t_loop) / loop : 0.0;
-  r.linear_iterations = loop > 0 ? static_cast<double>(linear_total) / loop : 0.0;
   r.notes = problem.notes;
-  {
-    char b[256];
-    std::snprintf(b, sizeof b, "modified SIMP, p = %g, Emin = %g E0; filter %s (rmin = %.4g elements); optimizer %s; solver %s",
-                  options.penal, problem.material.emin_ratio, to_string(options.filter), options.rmin,
-                  to_string(options.optimizer), r.solver.c_str());
-    r.notes.push_back(b);
-  }
+  r.notes.push_back(method_note(options, problem.material.emin_ratio, r.solver));
   if (!options.build_direction.empty())
     r.notes.push_back("overhang control: Langelaar's AM filter (Struct Multidisc Optim 55:871-883, 2017), build "
                       "direction " + options.build_direction + ", 45 degree self-supporting angle; volume limit on the blueprint");

@@ -115,6 +115,49 @@ struct SimpResult {
 /// Called after every iteration (progress lines); may be empty.
 using IterationCallback = std::function<void(const IterationRecord&)>;
 
+/// The steps of one design iteration on some data layout, over which the one SIMP loop
+/// (run_oc_loop) runs: Eigen vectors on one process (run_simp), PETSc vectors distributed over
+/// MPI ranks (topopt/petsc/simp_petsc.cpp). The implementation holds the design x, the physical
+/// densities xPhys and the sensitivities dc; sums and maxima are over the whole grid.
+class SimpSteps {
+ public:
+  virtual ~SimpSteps() = default;
+  /// 1-3) FE analysis of xPhys: the compliance sum_l w_l F_l^T U_l [J], and dc = dc/dxPhys.
+  virtual double analyse() = 0;
+  /// 4) Filtering / modification of the sensitivities: dc -> dc/dx (projection sharpness beta).
+  virtual void chain(double beta) = 0;
+  /// 5) OC update of x (bisection on the volume); returns the change max|x_new - x| [-].
+  virtual double update() = 0;
+  /// xPhys from x: filter, projection at beta, passive values.
+  virtual void physical(double beta) = 0;
+  /// mean(xPhys) [-].
+  virtual double mean_density() = 0;
+  /// CG iterations of the last analyse() (0 for a direct solve).
+  virtual int linear_iterations() const = 0;
+};
+
+/// top88's OC loop on `steps`, from the design they hold (xPhys already computed at `beta`,
+/// NaN without projection): analyse, chain, update, physical, log, until the change is <=
+/// options.tolx (with heaviside: once beta has reached beta_max; beta doubles every
+/// beta_interval iterations or when the change is <= tolx) or after options.max_iterations.
+/// Appends to result.history (calling on_iteration after each), sets converged and stop_reason;
+/// returns the last beta.
+double run_oc_loop(SimpSteps& steps, const SimpOptions& options, double beta, const IterationCallback& on_iteration,
+                   SimpResult& result);
+
+/// After a loop: result.iterations, compliance (of the last analysed design, or of the current
+/// design analysed now if nothing was), volume_fraction, linear_iterations (mean) and
+/// seconds_per_iteration (loop_seconds [s] over the iterations) from result.history and steps.
+void finish_loop(SimpSteps& steps, double loop_seconds, SimpResult& result);
+
+/// The result note on the method: penalty, Emin, filter, optimizer and `solver` (its description).
+std::string method_note(const SimpOptions& options, double emin_ratio, const std::string& solver);
+
+/// Initial value of the design elements: volfrac over the design elements (top99neo's rule;
+/// top88's x = volfrac when nothing is passive). nel elements, n_solid of them passive solid,
+/// n_active design elements.
+double initial_design_value(const SimpOptions& options, double nel, double n_solid, double n_active);
+
 /// Throws InputError when nothing can be optimized: every element passive, or the passive solid
 /// regions alone above the volume fraction (shared by every solver path).
 void check_feasible(const Problem& p, const SimpOptions& o);

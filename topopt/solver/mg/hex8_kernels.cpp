@@ -135,33 +135,38 @@ void galerkin_accumulate(const double* __restrict Kc, const double* __restrict W
 
 double dot(const double* a, const double* b, int n) { return dot_n(a, b, n); }
 
+// The first Chebyshev step for a zero (XZero: res = b, x = d) or a given start (x += d).
+template <bool XZero>
+__attribute__((always_inline)) inline void cheb_first_impl(const double* __restrict B, const double* __restrict b,
+                                                           double* __restrict res, double* __restrict d,
+                                                           double* __restrict x, std::ptrdiff_t N, std::ptrdiff_t begin,
+                                                           std::ptrdiff_t end, double theta) {
+  const double *b00 = B, *b11 = B + N, *b22 = B + 2 * N, *b01 = B + 3 * N, *b12 = B + 4 * N, *b02 = B + 5 * N;
+  double *r0 = res, *r1 = res + N, *r2 = res + 2 * N;
+  double *d0 = d, *d1 = d + N, *d2 = d + 2 * N, *x0 = x, *x1 = x + N, *x2 = x + 2 * N;
+  for (std::ptrdiff_t n = begin; n < end; ++n) {
+    const double a0 = XZero ? b[n] : r0[n], a1 = XZero ? b[N + n] : r1[n], a2 = XZero ? b[2 * N + n] : r2[n];
+    if (XZero) {
+      r0[n] = a0; r1[n] = a1; r2[n] = a2;
+    }
+    const double z0 = (b00[n] * a0 + b01[n] * a1 + b02[n] * a2) / theta;
+    const double z1 = (b01[n] * a0 + b11[n] * a1 + b12[n] * a2) / theta;
+    const double z2 = (b02[n] * a0 + b12[n] * a1 + b22[n] * a2) / theta;
+    d0[n] = z0; d1[n] = z1; d2[n] = z2;
+    if (XZero) {
+      x0[n] = z0; x1[n] = z1; x2[n] = z2;
+    } else {
+      x0[n] += z0; x1[n] += z1; x2[n] += z2;
+    }
+  }
+}
+
 BLUE_MG_CLONES
 void hex8_cheb_first(const double* __restrict B, const double* __restrict b, double* __restrict res,
                      double* __restrict d, double* __restrict x, std::ptrdiff_t N, std::ptrdiff_t begin,
                      std::ptrdiff_t end, double theta, bool x_zero) {
-  const double *b00 = B, *b11 = B + N, *b22 = B + 2 * N, *b01 = B + 3 * N, *b12 = B + 4 * N, *b02 = B + 5 * N;
-  double *r0 = res, *r1 = res + N, *r2 = res + 2 * N;
-  double *d0 = d, *d1 = d + N, *d2 = d + 2 * N, *x0 = x, *x1 = x + N, *x2 = x + 2 * N;
-  if (x_zero) {
-    for (std::ptrdiff_t n = begin; n < end; ++n) {
-      const double a0 = b[n], a1 = b[N + n], a2 = b[2 * N + n];
-      r0[n] = a0; r1[n] = a1; r2[n] = a2;
-      const double z0 = (b00[n] * a0 + b01[n] * a1 + b02[n] * a2) / theta;
-      const double z1 = (b01[n] * a0 + b11[n] * a1 + b12[n] * a2) / theta;
-      const double z2 = (b02[n] * a0 + b12[n] * a1 + b22[n] * a2) / theta;
-      d0[n] = z0; d1[n] = z1; d2[n] = z2;
-      x0[n] = z0; x1[n] = z1; x2[n] = z2;
-    }
-  } else {
-    for (std::ptrdiff_t n = begin; n < end; ++n) {
-      const double a0 = r0[n], a1 = r1[n], a2 = r2[n];
-      const double z0 = (b00[n] * a0 + b01[n] * a1 + b02[n] * a2) / theta;
-      const double z1 = (b01[n] * a0 + b11[n] * a1 + b12[n] * a2) / theta;
-      const double z2 = (b02[n] * a0 + b12[n] * a1 + b22[n] * a2) / theta;
-      d0[n] = z0; d1[n] = z1; d2[n] = z2;
-      x0[n] += z0; x1[n] += z1; x2[n] += z2;
-    }
-  }
+  if (x_zero) cheb_first_impl<true>(B, b, res, d, x, N, begin, end, theta);
+  else cheb_first_impl<false>(B, b, res, d, x, N, begin, end, theta);
 }
 
 BLUE_MG_CLONES
