@@ -32,8 +32,8 @@
 
 #include <Eigen/Core>
 
-#include "analysis/big_vector.hpp"
-#include "analysis/input_error.hpp"
+#include "core/big_vector.hpp"
+#include "core/input_error.hpp"
 #include "topopt/solver/mg/band_cholesky.hpp"
 #include "topopt/solver/mg/common.hpp"
 #include "topopt/solver/mgcg.hpp"
