@@ -123,14 +123,18 @@ void zero_in_parallel(V& v, Index n, int threads) {
 }
 
 /// OpenMP helpers: f(i) for i in [0, n), and sum a[i] b[i], on `threads` threads when n > min.
+/// A short loop runs without entering OpenMP at all (even a one-thread parallel region costs a
+/// team set-up, which small grids pay several times per CG iteration).
 template <typename F>
 void parallel_for(Index n, int threads, Index min, F&& f) {
+  if (threads <= 1 || n <= min) {
+    for (Index i = 0; i < n; ++i) f(i);
+    return;
+  }
 #ifdef _OPENMP
-#pragma omp parallel for num_threads(threads) schedule(static) if (n > min)
+#pragma omp parallel for num_threads(threads) schedule(static)
 #endif
   for (Index i = 0; i < n; ++i) f(i);
-  (void)threads;
-  (void)min;
 }
 
 inline double parallel_dot(Index n, const double* a, const double* b, int threads, Index min) {

@@ -863,14 +863,14 @@ struct Multigrid {
 
   // t = mask * P x_coarse; x += t; res -= A t. P separably: every coarse column interpolated down
   // the fine rows once (tbuf), then each fine column is the weighted sum of its (up to 2^(D-1))
-  // parent columns, contiguous and vectorised.
+  // parent columns, contiguous and vectorised, added to x on the way.
   void prolong_add(int l) {
     constexpr int NP = 1 << (D - 1);  // parent columns of a fine column
     Level<D>& F = lev[l];
     const Level<D>& Cl = lev[l + 1];
     const Grid<D>&gf = F.g, &gc = Cl.g;
     const double* xc = Cl.x.data();
-    double* t = F.t.data();
+    double *t = F.t.data(), *x = F.x.data();
     const double* fm = F.freemask.data();
     const int nf0 = gf.nn[0];
     double* cb = F.tbuf.data();
@@ -879,9 +879,9 @@ struct Multigrid {
     const double *wj0 = tj.pw0.data(), *wj1 = tj.pw1.data();
     for_columns(gc, [&](Index cc, const C& c) {
       for (int d = 0; d < D; ++d) {
-        const double* x = xc + d * gc.N + gc.node(c);
+        const double* xs = xc + d * gc.N + gc.node(c);
         double* o = cb + (std::size_t(cc) * D + d) * nf0;
-        for (int j = 0; j < nf0; ++j) o[j] = wj0[j] * x[pj0[j]] + wj1[j] * x[pj1[j]];
+        for (int j = 0; j < nf0; ++j) o[j] = wj0[j] * xs[pj0[j]] + wj1[j] * xs[pj1[j]];
       }
     });
     for_columns(gf, [&](Index, const C& c) {
@@ -909,19 +909,21 @@ struct Multigrid {
         const double* a[NP];
         for (int pp = 0; pp < NP; ++pp) a[pp] = cb + (std::size_t(pcol[pp]) * D + d) * nf0;
         double* td = t + d * gf.N + n0;
+        double* xd = x + d * gf.N + n0;
         const double* md = fm + d * gf.N + n0;
         for (int j = 0; j < nf0; ++j) {
           double s = pw[0] * a[0][j];
 #pragma GCC unroll 4
           for (int pp = 1; pp < NP; ++pp) s += pw[pp] * a[pp][j];
           td[j] = s * md[j];
+          xd[j] += td[j];
         }
       }
     });
     double* d = F.d.data();
     apply(l, t, d);
-    double *x = F.x.data(), *res = F.res.data();
-    ranges(l, [&](Index lo, Index hi) { correct_n(res, d, x, t, gf.N, D, lo, hi); });
+    double* res = F.res.data();
+    ranges(l, [&](Index lo, Index hi) { correct_n(res, d, nullptr, nullptr, gf.N, D, lo, hi); });
   }
 
   void coarse_solve() {
