@@ -9,6 +9,7 @@ add_library(blue_analysis
   design/design.cpp
   design/sha256.cpp
   materials/material.cpp
+  materials/strength_validity.cpp
   ${CMAKE_CURRENT_BINARY_DIR}/embedded_design.cpp)
 add_library(blue::analysis ALIAS blue_analysis)
 

@@ -57,6 +57,7 @@ std::string opt(const std::optional<std::string>& s) { return s ? *s : "(absent)
 
 std::string opt_u(const std::optional<double>& u, const std::optional<std::string>& verdict) {
   if (!verdict) return "(absent)";
+  if (*verdict == "invalid") return "n/a";  // an input outside the method: no utilisation
   if (!u) return ">10x";
   return *u > 10 ? ">10x" : format_number(*u, 3) + "x";
 }
@@ -136,7 +137,8 @@ std::string diff_text(const ResultsDiff& d, const std::string& name_a, const std
 std::string diff_html(const ResultsDiff& d, const std::string& name_a, const std::string& name_b) {
   const auto e = [](const std::string& t) { return svg::escape_xml(t); };
   const auto oe = [&](const std::optional<std::string>& v) { return v ? e(*v) : std::string("<i>absent</i>"); };
-  const auto ou = [](const std::optional<double>& u) {
+  const auto ou = [](const std::optional<double>& u, const std::optional<std::string>& verdict) {
+    if (verdict && *verdict == "invalid") return std::string("n/a");
     if (!u) return std::string("");
     return *u > 10 ? std::string("&gt;10x") : format_number(*u, 3) + "x";
   };
@@ -180,7 +182,7 @@ std::string diff_html(const ResultsDiff& d, const std::string& name_a, const std
     for (const CheckChange* c : order)
       o << "<tr><td><code>" << e(c->id) << "</code></td><td class=\"" << (c->verdict_a ? e(*c->verdict_a) : "") << "\">"
         << oe(c->verdict_a) << "</td><td class=\"" << (c->verdict_b ? e(*c->verdict_b) : "") << "\">" << oe(c->verdict_b)
-        << "</td><td class=\"num\">" << ou(c->utilisation_a) << "</td><td class=\"num\">" << ou(c->utilisation_b)
+        << "</td><td class=\"num\">" << ou(c->utilisation_a, c->verdict_a) << "</td><td class=\"num\">" << ou(c->utilisation_b, c->verdict_b)
         << "</td></tr>\n";
     o << "</table>\n";
   }

@@ -44,6 +44,7 @@ std::string format_utilisation(const Check& c) {
 }
 
 std::string display_margin(const Check& c) {
+  if (c.verdict == Verdict::invalid) return "n/a";  // an input outside the method: no margin
   if (below_noise_floor(c)) return "n/a";
   if (std::isinf(c.margin) && c.margin > 0) return "unloaded";
   if (c.margin > 9.0) return ">+900 %";

@@ -334,6 +334,7 @@ printed_parts:
     title: Actuator base, motor support
     material: pla_90            # paper: PLA, 90 % infill
     strength: 64.93 MPa         # paper: Se in its base equation
+    strength_kind: endurance    # paper: the base equation divides by Se (a fatigue check)
     safety_factor: 2            # paper: 1/fs^2 = 1/4
     bending_lever: 1.57 m       # paper: prints "(F)(1.57)" with no unit; taken in m so that F L / Z is a stress, as the paper's 8.15 N implies
     section_modulus: 5.645e-7 m^3  # paper: "5.645x10^-7 [m]" (a section modulus, m^3)

@@ -5,6 +5,7 @@
 #include <limits>
 #include <sstream>
 
+#include "analysis/materials/strength_validity.hpp"
 #include "core/input_error.hpp"
 #include "analysis/shaft/marin.hpp"
 
@@ -239,14 +240,7 @@ ShaftResult check_shaft(const ShaftSpec& spec, const std::vector<PulleyLoad>& lo
   // material), and for a printed part it cannot exceed Sy either (the part yields before it
   // could reach its endurance limit). Outside that, the fatigue numbers say nothing: invalid.
   auto se_invalid = [&](const SectionCheck& g) -> std::string {
-    const double sut = spec.material.ultimate_strength, sy = spec.material.yield_strength;
-    if (sut > 0 && g.se > sut)
-      return "Se = " + fixed(g.se / 1e6, 2) + " MPa exceeds Sut = " + fixed(sut / 1e6, 1) + " MPa of '" +
-             spec.material_name + "': an endurance limit cannot exceed the ultimate strength";
-    if (spec.material.printed && sy > 0 && g.se > sy)
-      return "Se = " + fixed(g.se / 1e6, 2) + " MPa exceeds Sy = " + fixed(sy / 1e6, 1) + " MPa of the printed '" +
-             spec.material_name + "': a printed part yields before its endurance limit";
-    return "";
+    return strength_validity(spec.material, spec.material_name, g.se, StrengthKind::endurance_limit, "Se");
   };
   auto finite_or = [&](double v, double cap) { return std::isfinite(v) ? v : cap; };
   {

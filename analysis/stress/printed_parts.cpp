@@ -1,11 +1,18 @@
 #include "analysis/stress/printed_parts.hpp"
 
+#include <cmath>
+#include <cstdio>
 #include <sstream>
 
 #include "core/input_error.hpp"
 
 namespace blue::stress {
 namespace {
+std::string g4(double v) {
+  char b[32];
+  std::snprintf(b, sizeof b, "%.4g", v);
+  return b;
+}
 std::string fixed(double v, int d) {
   std::ostringstream o;
   o.setf(std::ios::fixed);
@@ -20,7 +27,7 @@ PrintedPartsSpec parse_printed_parts(const design::DesignNode& n, const std::map
   using design::Bound;
   PrintedPartsSpec spec;
   for (const auto& [key, e] : n.entries()) {
-    e.expect_keys({"title", "material", "strength", "safety_factor", "bending_lever", "section_modulus",
+    e.expect_keys({"title", "material", "strength", "strength_kind", "safety_factor", "bending_lever", "section_modulus",
                    "second_moment", "fibre_distance", "kf", "axial_force", "area", "torsion_lever",
                    "polar_section_modulus", "design_force", "load_from_belt", "paper"});
     PartSpec p;
@@ -32,6 +39,12 @@ PrintedPartsSpec parse_printed_parts(const design::DesignNode& n, const std::map
     }
     PartSection& s = p.section;
     s.strength = e.quantity("strength", d::pressure);
+    if (e.has("strength_kind")) {
+      const std::string k = e.string("strength_kind");
+      if (k == "endurance") p.strength_kind = StrengthKind::endurance_limit;
+      else if (k == "static") p.strength_kind = StrengthKind::static_strength;
+      else e.fail("strength_kind", "= " + k + ": must be endurance (S is the endurance limit Se) or static");
+    }
     s.safety_factor = e.number("safety_factor", Bound::positive);
     s.bending_lever = e.quantity("bending_lever", d::length);
     const bool has_z = e.has("section_modulus"), has_ic = e.has("second_moment") || e.has("fibre_distance");
@@ -77,6 +90,7 @@ PrintedPartsResult run_printed_part_checks(const PrintedPartsSpec& spec, const B
     r.key = p.key;
     r.title = p.title;
     r.section = p.section;
+    r.strength_kind = p.strength_kind;
     r.allowable = allowable_force(p.section);
     r.paper_allowable_force = p.paper_allowable_force;
     if (p.design_force) {
@@ -126,10 +140,24 @@ PrintedPartsResult run_printed_part_checks(const PrintedPartsSpec& spec, const B
              fixed(*r.allowable_with_text_axial_force, 2) + " N";
       c.notes.push_back(t);
     }
-    if (p.material && p.material->ultimate_strength > 0 && s.strength > p.material->ultimate_strength)
-      c.notes.push_back("strength S = " + fixed(s.strength / 1e6, 2) + " MPa exceeds the ultimate strength of '" +
-                        p.material_name + "' (" + fixed(p.material->ultimate_strength / 1e6, 1) +
-                        " MPa in the material library): an endurance limit cannot exceed Sut");
+    // The lever's plausibility: a printed part's bending lever is at most tens of its section's size.
+    const double size = std::cbrt(s.section_modulus);
+    if (s.bending_lever > 100 * size) {
+      PartSection mm = s, cm = s;
+      mm.bending_lever = s.bending_lever * 1e-3;
+      cm.bending_lever = s.bending_lever * 1e-2;
+      c.notes.push_back("warning: implausible input: bending lever L = " + g4(s.bending_lever) + " m is " +
+                        fixed(s.bending_lever / size, 0) + " times the section's size Z^(1/3) = " +
+                        fixed(size * 1e3, 2) + " mm; a likely unit slip: read as " + g4(s.bending_lever) +
+                        " mm it gives an allowable force of " + fixed(allowable_force(mm).force, 1) + " N, as " +
+                        g4(s.bending_lever * 10) + " mm (cm written as m) " + fixed(allowable_force(cm).force, 1) +
+                        " N");
+    }
+    if (p.material) {
+      const std::string why = strength_validity(*p.material, p.material_name, s.strength, p.strength_kind,
+                                                p.strength_kind == StrengthKind::endurance_limit ? "Se" : "S");
+      if (!why.empty()) mark_invalid(c, why);
+    }
     out.checks.push_back(c);
     out.parts.push_back(r);
   }
@@ -148,6 +176,7 @@ nlohmann::json to_json(const PrintedPartsResult& result) {
                         {"k_tau_Pa_per_N", p.allowable.k_tau},
                         {"design_force_N", std::isnan(p.design_force) ? nlohmann::json() : nlohmann::json(p.design_force)},
                         {"design_force_source", p.design_force_source},
+                        {"strength_kind", p.strength_kind == StrengthKind::endurance_limit ? "endurance" : "static"},
                         {"paper_allowable_force_N",
                          p.paper_allowable_force ? nlohmann::json(*p.paper_allowable_force) : nlohmann::json()}};
     if (p.allowable_with_text_axial_force) j["allowable_force_with_text_axial_force_N"] = *p.allowable_with_text_axial_force;

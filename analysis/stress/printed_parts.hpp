@@ -9,6 +9,7 @@
 ///       title: Actuator base, motor support
 ///       material: pla_90
 ///       strength: 64.93 MPa         # S (Se for a fatigue check)
+///       strength_kind: endurance    # endurance (S is Se) | static (default)
 ///       safety_factor: 2
 ///       bending_lever: 1.57 m
 ///       section_modulus: 5.645e-7 m^3      # or second_moment + fibre_distance
@@ -27,6 +28,7 @@
 #include "core/check_result.hpp"
 #include "analysis/design/design_node.hpp"
 #include "analysis/materials/material.hpp"
+#include "analysis/materials/strength_validity.hpp"
 #include "analysis/stress/printed_part.hpp"
 
 namespace blue::stress {
@@ -38,6 +40,9 @@ struct PartSpec {
   std::string material_name;  ///< may be empty
   std::optional<Material> material;
   PartSection section;
+  /// What `strength` stands for (`strength_kind`, default static): judged by the one validity
+  /// rule of analysis/materials/strength_validity.hpp, like the shafts' Se.
+  StrengthKind strength_kind = StrengthKind::static_strength;
   std::optional<double> design_force;     ///< [N]
   std::string load_from_belt;             ///< stage name whose driver hub load is the demand
   std::optional<double> paper_allowable_force;  ///< [N]
@@ -56,6 +61,7 @@ PrintedPartsSpec parse_printed_parts(const design::DesignNode& node, const std::
 struct PartResult {
   std::string key, title;
   PartSection section;
+  StrengthKind strength_kind = StrengthKind::static_strength;
   AllowableForce allowable;
   double design_force = NAN;        ///< [N] (NaN: no demand given)
   std::string design_force_source;  ///< "design file" or "belt stage1 hub load on the driver shaft"
@@ -75,7 +81,10 @@ using BeltHubLoads = std::map<std::string, double>;
 
 /// Runs every part's check. A part with load_from_belt needs that stage in `hub_loads`
 /// (else InputError). A part with no demand gets a check against a limit of 0 N (pass) and
-/// a note saying so.
+/// a note saying so. A strength outside its validity (strength_validity) makes the check
+/// invalid. A bending lever over 100 times the section's size Z^(1/3) is implausible for a
+/// part of a robot this size: the check says so in a `warning:` note with the allowable force
+/// the lever would give read in mm and in cm (a likely unit slip); the verdict is unchanged.
 PrintedPartsResult run_printed_part_checks(const PrintedPartsSpec& spec, const BeltHubLoads& hub_loads);
 
 /// JSON of the result: {"parts": [{key, title, allowable_force_N, design_force_N, paper_allowable_force_N,

@@ -81,3 +81,17 @@ TEST_CASE("diff_html: the review section lists every changed input and check, ve
   CHECK(h.find("0.9x") != std::string::npos);
   CHECK(h.find("1.2x") != std::string::npos);
 }
+
+TEST_CASE("diff: an invalid check prints no utilisation (n/a), in the text and the HTML (issue 26: one rule per "
+          "verdict)", "[reports][diff]") {
+  const std::string a = "design:\n  name: X\nmaterials:\n  se: 40 MPa\n";
+  const std::string b = "design:\n  name: X\nmaterials:\n  se: 65 MPa\n";
+  const ResultsDiff d = diff_results(doc(a, 0.14, "pass", false), doc(b, 0.09, "invalid", false), "A", "B");
+  REQUIRE_FALSE(d.checks.empty());
+  const std::string t = diff_text(d, "A", "B");
+  CHECK(t.find("m.torque: pass 0.14x -> invalid n/a") != std::string::npos);
+  CHECK(t.find("0.09x") == std::string::npos);
+  const std::string h = diff_html(d, "A", "B");
+  CHECK(h.find("0.09x") == std::string::npos);
+  CHECK(h.find(">n/a<") != std::string::npos);
+}

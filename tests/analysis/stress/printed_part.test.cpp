@@ -59,7 +59,9 @@ TEST_CASE("printed_part: the paper's femur equation gives 113.50 N vs the printe
   CHECK_THAT(c->value, WithinRel(expected, 1e-12));
   CHECK_FALSE(c->disagrees_with_paper());
   CHECK_THAT(c->limit, WithinRel(110.0, 1e-12));  // the paper's selected 110 N
-  CHECK(c->verdict == Verdict::pass);
+  // The allowable force clears 110 N, but S = 60 MPa is above PLA's Sut = 50 MPa: the number
+  // says nothing, so the check is invalid (one validity rule for every strength, issue 26).
+  CHECK(c->verdict == Verdict::invalid);
   bool flagged = false;
   for (const auto& n : c->notes) flagged = flagged || n.find("13.0 N but its equation uses 57.5 N") != std::string::npos;
   CHECK(flagged);
@@ -109,4 +111,70 @@ TEST_CASE("printed_part: bad inputs are refused with the field and the rule", "[
   s.axial_force = 10;
   s.area = NAN;
   CHECK_THROWS_WITH(stress::allowable_force(s), Catch::Contains("area"));
+}
+
+namespace {
+const Check& find_check(const std::vector<Check>& checks, const std::string& id) {
+  for (const Check& c : checks)
+    if (c.id == id) return c;
+  FAIL("no check " << id);
+  throw;
+}
+}  // namespace
+
+TEST_CASE("printed_parts: one validity rule: BLUE's Se = 64.93 MPa above PLA's Sut = 50 MPa makes the base, the "
+          "femur (60 MPa) and the internal shaft all invalid, with the same reason for the same input",
+          "[analysis][stress][validity]") {
+  // PLA's Sut = 50 MPa and Sy = 45 MPa: the built-in library (MatWeb typical FDM values).
+  const auto r = belt::run_transmission_checks(design::load_embedded_design());
+  const Check& base = find_check(r.checks, "base.allowable_force");
+  const Check& femur = find_check(r.checks, "femur.allowable_force");
+  const Check& shaft = find_check(r.checks, "internal_shaft.safety_factor");
+  CHECK(base.verdict == Verdict::invalid);
+  CHECK(femur.verdict == Verdict::invalid);
+  CHECK(shaft.verdict == Verdict::invalid);
+  REQUIRE_FALSE(base.notes.empty());
+  REQUIRE_FALSE(shaft.notes.empty());
+  // The same input (Se = 64.93 MPa of pla_90) gives the same reason, so reports group them as one cause.
+  CHECK(base.notes.front() == shaft.notes.front());
+  CHECK(base.notes.front().find("invalid: Se = 64.93 MPa exceeds Sut = 50.0 MPa") == 0);
+  CHECK(femur.notes.front().find("invalid: S = 60.00 MPa exceeds Sut = 50.0 MPa") == 0);
+}
+
+TEST_CASE("printed_parts: a valid strength keeps the verdict; an endurance limit above a printed material's Sy is "
+          "invalid, a static strength between Sy and Sut is not",
+          "[analysis][stress][validity]") {
+  auto parts = [&](const std::string& strength, const std::string& kind) {
+    const design::Design d = design::load_design_text(
+        "design: {name: t}\nrequirements: {max_operating_torque: 2 N*m, min_output_speed: 70 rpm}\nprinted_parts:\n  part:\n    material: pla\n    strength: " + strength + "\n    strength_kind: " + kind +
+            "\n    safety_factor: 2\n    bending_lever: 20 mm\n    section_modulus: 5e-7 m^3\n    design_force: 10 N\n",
+        "t.yaml");
+    REQUIRE(d.printed_parts);
+    return stress::run_printed_part_checks(*d.printed_parts, {}).checks.front();
+  };
+  CHECK(parts("30 MPa", "endurance").verdict == Verdict::pass);
+  CHECK(parts("47 MPa", "endurance").verdict == Verdict::invalid);  // PLA Sy = 45 MPa
+  CHECK(parts("47 MPa", "static").verdict == Verdict::pass);        // below Sut = 50 MPa
+  CHECK(parts("51 MPa", "static").verdict == Verdict::invalid);
+  CHECK_THROWS_WITH(parts("30 MPa", "fatigue"), Catch::Matchers::Contains("strength_kind") &&
+                                                    Catch::Matchers::Contains("must be endurance"));
+}
+
+TEST_CASE("printed_parts: BLUE's base lever 1.57 m (the paper prints no unit) is flagged as a likely unit slip, "
+          "with the allowable force read in mm and in cm",
+          "[analysis][stress][plausibility]") {
+  // F = (Se / fs) Z / (L Kf): 64.93 MPa / 2 x 5.645e-7 m^3 / (0.0157 m x 1.45) = 805.0 N (the issue's 805 N).
+  const auto r = belt::run_transmission_checks(design::load_embedded_design());
+  const Check& base = find_check(r.checks, "base.allowable_force");
+  bool warned = false;
+  for (const std::string& n : base.notes)
+    if (n.rfind("warning: implausible input: bending lever L = 1.57 m", 0) == 0) {
+      warned = true;
+      CHECK(n.find("805.0 N") != std::string::npos);
+      CHECK(n.find("8050.3 N") != std::string::npos);
+    }
+  CHECK(warned);
+  // The femur's 190 mm lever on a 9 mm section is plausible: no warning.
+  for (const std::string& n : find_check(r.checks, "femur.allowable_force").notes)
+    CHECK(n.find("implausible") == std::string::npos);
 }
