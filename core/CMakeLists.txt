@@ -4,7 +4,8 @@
 add_library(blue_core
   units.cpp
   text.cpp
-  check_result.cpp)
+  check_result.cpp
+  format.cpp)
 add_library(blue::core ALIAS blue_core)
 target_include_directories(blue_core PUBLIC ${PROJECT_SOURCE_DIR})
 target_compile_features(blue_core PUBLIC cxx_std_17)

@@ -75,4 +75,8 @@ Verdict overall_verdict(const std::vector<Check>& checks) {
   return v;
 }
 
+bool below_noise_floor(const Check& c) {
+  return c.value != 0.0 && std::abs(c.value) < kNoiseFloor * std::abs(c.limit);
+}
+
 }  // namespace blue

@@ -110,4 +110,12 @@ double utilisation(const Check& check);
 /// The worst verdict over a list (pass for an empty list).
 Verdict overall_verdict(const std::vector<Check>& checks);
 
+/// A relative noise floor: a check value with |value| < kNoiseFloor * |limit| is round-off of
+/// a zero (4.97e-8 N*m of gravity torque on a straight knee, 1e-16 mm of COM offset).
+constexpr double kNoiseFloor = 1e-9;
+
+/// True when |value| < kNoiseFloor * |limit| and the value is not exactly 0: the reports print
+/// the value as 0 and the margin as "n/a".
+bool below_noise_floor(const Check& check);
+
 }  // namespace blue

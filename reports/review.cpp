@@ -28,10 +28,6 @@ std::string subsystem(const std::string& id) {
   return dot == std::string::npos ? id : id.substr(0, dot);
 }
 
-bool below_noise_floor(const Check& c) {
-  return c.value != 0.0 && std::abs(c.value) < kNoiseFloor * std::abs(c.limit);
-}
-
 double display_value(const Check& c) { return below_noise_floor(c) ? 0.0 : c.value; }
 
 std::string format_utilisation(const Check& c) {

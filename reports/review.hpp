@@ -11,17 +11,13 @@
 
 namespace blue::reports {
 
-/// A relative noise floor: a check value with |value| < kNoiseFloor * |limit| is round-off of
-/// a zero (4.97e-8 N*m of gravity torque on a straight knee, 1e-16 mm of COM offset).
-constexpr double kNoiseFloor = 1e-9;
-
 /// The subsystem of a check: its id up to the first '.' ("motor.r_knee.peak_torque" ->
 /// "motor"); the whole id when it has no '.'.
 std::string subsystem(const std::string& check_id);
 
-/// True when |value| < kNoiseFloor * |limit| and the value is not exactly 0: the reports print
-/// the value as 0 and the margin as "n/a".
-bool below_noise_floor(const Check& check);
+// The noise floor of a check value (core/check_result.hpp).
+using blue::below_noise_floor;
+using blue::kNoiseFloor;
 
 /// The value as the reports print it: 0 below the noise floor.
 double display_value(const Check& check);

@@ -12,42 +12,6 @@
 
 namespace blue::reports {
 
-std::string format_number(double v, int significant) {
-  ensure_finite(v, "report", "a printed number");
-  if (significant < 1) significant = 1;
-  if (v == 0) return "0";
-  char buf[64];
-  const double a = std::abs(v);
-  if (a >= 1e-4 && a < 1e7) {
-    const int mag = static_cast<int>(std::floor(std::log10(a)));
-    const int dec = std::max(0, significant - 1 - mag);
-    std::snprintf(buf, sizeof buf, "%.*f", dec, v);
-    std::string s(buf);
-    if (s.find('.') != std::string::npos) {
-      while (s.back() == '0') s.pop_back();
-      if (s.back() == '.') s.pop_back();
-    }
-    if (s.find_first_not_of("-0.") == std::string::npos) return "0";
-    return s;
-  }
-  std::snprintf(buf, sizeof buf, "%.*e", significant - 1, v);
-  return buf;
-}
-
-std::string format_quantity(double v, const std::string& unit, int significant) {
-  std::string s = format_number(v, significant);
-  if (!unit.empty()) s += " " + unit;
-  return s;
-}
-
-std::string format_margin(double margin) {
-  if (std::isinf(margin) && margin > 0) return "unloaded";
-  ensure_finite(margin, "report", "a margin");
-  std::string s = format_number(100.0 * margin, 3);
-  if (margin > 0) s = "+" + s;
-  return s + " %";
-}
-
 namespace {
 
 constexpr double kPi = 3.14159265358979323846;

@@ -5,6 +5,7 @@
 #include <string>
 #include <vector>
 
+#include "core/format.hpp"
 #include "reports/results.hpp"
 
 namespace blue::reports {
@@ -34,14 +35,9 @@ std::vector<Figure> figures(const Results& results);
 /// The report's tables (belt stages, speed/torque table, mass table, ...), in report order.
 std::vector<Table> tables(const Results& results);
 
-/// A number with `significant` significant digits, plain notation for 1e-4 <= |v| < 1e7,
-/// no trailing zeros, C locale; "-0" never appears. Throws ComputationError if not finite.
-std::string format_number(double v, int significant = 4);
-
-/// Value and display unit, "8.153 N" ("0.25" when the unit is empty).
-std::string format_quantity(double v, const std::string& unit, int significant = 4);
-
-/// A margin (fraction) as a signed percentage, "+23.4 %"; "unloaded" for +inf.
-std::string format_margin(double margin);
+// One number formatter for every floor (core/format.hpp).
+using blue::format_margin;
+using blue::format_number;
+using blue::format_quantity;
 
 }  // namespace blue::reports

@@ -5,7 +5,8 @@ target_sources(blue_analysis PRIVATE
   ${CMAKE_CURRENT_SOURCE_DIR}/fit.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/fitted_design.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/parameter.cpp
-  ${CMAKE_CURRENT_SOURCE_DIR}/bench_tests_spec.cpp)
+  ${CMAKE_CURRENT_SOURCE_DIR}/bench_tests_spec.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/bench_tests.cpp)
 # The fit's optimiser (BOBYQA).
 target_link_libraries(blue_analysis PRIVATE ${NLOPT_LIBRARIES})
 if(TARGET NLopt::nlopt)

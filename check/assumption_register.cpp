@@ -1,10 +1,10 @@
 // The assumption register: see assumptions.hpp.
-#include "reports/assumptions.hpp"
+#include "check/assumption_register.hpp"
 
 #include <cmath>
 #include <map>
 
-namespace blue::reports {
+namespace blue::check {
 
 std::vector<const AssumptionInfluence*> assumptions_of(const AssumptionRegister& r, const std::string& check_id) {
   std::vector<std::pair<double, const AssumptionInfluence*>> found;
@@ -52,4 +52,4 @@ nlohmann::json to_json(const AssumptionRegister& r) {
           {"values", values}, {"assumptions", as}, {"notes", r.notes}};
 }
 
-}  // namespace blue::reports
+}  // namespace blue::check

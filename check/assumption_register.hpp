@@ -13,7 +13,7 @@
 #include "core/check_result.hpp"
 #include "analysis/design/sources.hpp"
 
-namespace blue::reports {
+namespace blue::check {
 
 /// One check's response to one perturbed value.
 struct CheckResponse {
@@ -51,4 +51,4 @@ std::vector<const AssumptionInfluence*> assumptions_of(const AssumptionRegister&
 /// perturbed_value, influence, flips_verdict, affected: [{check, elasticity, ...}]}]}.
 nlohmann::json to_json(const AssumptionRegister& r);
 
-}  // namespace blue::reports
+}  // namespace blue::check

@@ -1,5 +1,5 @@
 #pragma once
-/// The bench tests of a `blue check` run (pipeline stage "bench"): each log of the design's
+/// The bench tests of a `blue check` run (check stage "bench"): each log of the design's
 /// `tests:` section overlaid on the simulated bench test and fitted (analysis/identify), the
 /// identified values the motor verdict used (entries with `apply: true`), and the motor checks
 /// with the design's values beside those with the fitted values. The JSON of one test is the
@@ -13,7 +13,7 @@
 #include "analysis/identify/bench_tests_spec.hpp"
 #include "analysis/identify/fit.hpp"
 
-namespace blue::reports {
+namespace blue::identify {
 
 /// One log, as read and fitted.
 struct BenchTestResult {
@@ -60,4 +60,4 @@ nlohmann::json bench_fit_json(const identify::BenchFit& fit);
 /// {tests: [...each with "design_entry" and "applied"], applied: [...], verdict_comparison: [...]}.
 nlohmann::json to_json(const BenchTestsResult& b);
 
-}  // namespace blue::reports
+}  // namespace blue::identify

@@ -1,11 +1,11 @@
 // Bench tests of a `blue check` run: see bench_tests.hpp.
-#include "reports/bench_tests.hpp"
+#include "analysis/identify/bench_tests.hpp"
 
 #include <cmath>
 
 #include <fmt/format.h>
 
-namespace blue::reports {
+namespace blue::identify {
 
 namespace {
 constexpr double kDeg = 180.0 / M_PI;
@@ -110,4 +110,4 @@ nlohmann::json to_json(const BenchTestsResult& b) {
           {"verdict_comparison", cmp}};
 }
 
-}  // namespace blue::reports
+}  // namespace blue::identify

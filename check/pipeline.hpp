@@ -1,0 +1,68 @@
+#pragma once
+/// The one design check: runs every stage of the table (check/stages/) on a Design in order,
+/// each stage reading its declared sections of the Design and the outputs of the stages before
+/// it (the shin mesh into the mass properties, body inertias into the dynamics Model, the
+/// dynamics' loads into the belts), and fills one Run. Writes nothing and prints nothing: the
+/// caller hands the Run to the writers (reports/render.hpp) and its files to write_artifacts().
+#include <cstddef>
+#include <functional>
+#include <string>
+#include <vector>
+
+#include "analysis/design/design.hpp"
+#include "check/run.hpp"
+
+namespace blue::check {
+
+class StageCache;
+
+/// Which shin topology optimization to run.
+enum class TopoptMode { two_d, three_d };
+
+/// Options of one run.
+struct Options {
+  TopoptMode topopt = TopoptMode::two_d;  ///< `--topopt 2d|3d`
+  bool quiet = false;                     ///< no progress events at all
+  /// An earlier run whose shin design and shin mesh are used instead of optimizing again (when
+  /// the design's shin inputs are unchanged), and whose mass properties are used when
+  /// `reuse_mass` (the bodies are unchanged). The caller vouches that the inputs are the same;
+  /// `cache` checks it instead.
+  const Run* reuse = nullptr;
+  bool reuse_mass = false;
+  /// Stage results keyed by the hash of each stage's declared inputs (check/stage_cache.hpp):
+  /// a stage whose inputs hash to a stored key is not run again. nullptr: every stage runs.
+  /// Shared by the runs of one `blue size`, `--assumptions` or `blue diff`, and across runs
+  /// when the cache has a folder (`blue check --cache DIR`). Thread-safe.
+  StageCache* cache = nullptr;
+};
+
+/// One progress event. The pipeline sends stage_started and stage_finished for every stage,
+/// and `iteration` lines from long stages (the shin optimization every 25 iterations); `text`
+/// is the line `blue` prints on stderr ("[3/9] mass: Mass properties of every body ...").
+struct ProgressEvent {
+  enum class Kind { stage_started, stage_finished, iteration, message };
+  Kind kind = Kind::message;
+  std::string stage;       ///< stage key ("topopt"); "" for a message of the caller
+  std::size_t index = 0;   ///< 1-based stage number
+  std::size_t count = 0;   ///< stages in the table
+  double seconds = 0;      ///< stage_finished: the stage's wall time [s]
+  std::string text;        ///< the line to show
+};
+
+/// Receives progress events, on the calling thread, in order. An empty function: no progress.
+using Progress = std::function<void(const ProgressEvent&)>;
+
+/// Runs every stage on `design`. A stage whose section the design lacks is recorded as skipped
+/// with the reason; a module not built yet as "not available". Throws InputError for bad input
+/// found by a stage (exit 2 in `blue`) and ComputationError when a solver fails.
+Run run_check(const design::Design& design, const Options& options = {}, const Progress& progress = {});
+
+/// Refuses (InputError) a design whose stages would read a file that is not there (a bench
+/// log of `tests:`), before anything runs or is written. run_check() calls it first.
+void check_input_files(const design::Design& design);
+
+/// Writes the files of a run into `dir` (which must exist), each atomically: shin.stl (the
+/// shin mesh), robot.urdf and robot.xml (MJCF). Returns the file names written.
+std::vector<std::string> write_artifacts(const Run& run, const std::string& dir);
+
+}  // namespace blue::check

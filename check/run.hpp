@@ -1,0 +1,147 @@
+#pragma once
+/// The ONE value a design check produces: provenance, every check in stage order, each
+/// stage's typed result, the notes and assumptions, the stage records, and the dynamics model
+/// the run built (once). `blue check --json` and results.json are its serialisation
+/// (reports::to_json(const Run&), reports/results.hpp); the terminal table, report.html and
+/// report.md are renderings of it (reports/render.hpp). The stages fill it
+/// (check/pipeline.hpp, check/stages/); nothing here renders.
+#include <optional>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "analysis/belt/belt_checks.hpp"
+#include "analysis/dynamics/motors.hpp"
+#include "analysis/identify/bench_tests.hpp"
+#include "analysis/mass/bodies.hpp"
+#include "analysis/shin/shin_spec.hpp"
+#include "check/assumption_register.hpp"
+#include "core/check_result.hpp"
+#include "meshes/isosurface/density_isosurface.hpp"
+#include "topopt/fe/stress.hpp"
+#include "topopt/simp.hpp"
+
+namespace blue::check {
+
+/// Where a result came from: enough to reproduce the run.
+struct Provenance {
+  std::string tool_version;   ///< `blue --version` (CMake PROJECT_VERSION)
+  std::string git_revision;   ///< `git describe --always --dirty` at build time, or "unknown"
+  std::string build_state;    ///< "clean" (no change to tracked files at build time), "dirty",
+                              ///< or "unknown" (built outside a git checkout)
+  std::string design_name;    ///< design.name (user text: escaped by every writer)
+  std::string design_file;    ///< path given by the user or "<embedded BLUE design>"
+  std::string design_sha256;  ///< SHA-256 of the design file's exact bytes (Design::sha256)
+  // Review fields of the design (design.revision, .author, .checker, .approver; "" = not given).
+  std::string revision, author, checker, approver;
+  std::string date;           ///< UTC, ISO 8601 ("2025-01-31T12:00:00Z"); the only line that
+                              ///< differs between two runs of the same design and options
+  std::string machine;        ///< host name, OS, architecture, hardware threads
+  /// Command-line options that shape the results, in a fixed order ("topopt" -> "2d").
+  std::vector<std::pair<std::string, std::string>> options;
+  /// `--set` overrides applied to the design file, in order (path, value as given).
+  std::vector<std::pair<std::string, std::string>> overrides;
+};
+
+/// Fills tool_version, git_revision, build_state, date (now, UTC) and machine; the caller sets the design
+/// fields and the options.
+Provenance current_provenance();
+
+/// The tool version this library was built as (CMake PROJECT_VERSION): part of every cache key.
+const char* tool_version();
+
+/// What happened to one stage of the pipeline.
+enum class StageStatus {
+  ran,            ///< ran; its checks and result are in the Run
+  not_available,  ///< the toolkit does not have this stage yet (reason in `detail`)
+  skipped,        ///< not run for this design (section missing, or an input stage absent)
+};
+
+/// "ran" / "not available" / "skipped".
+const char* to_string(StageStatus s);
+
+/// One stage of the pipeline, in run order.
+struct StageRecord {
+  std::string key;     ///< JSON section key of its result: "belt", "shaft", "topopt", ...
+  std::string title;   ///< "Belt stages and speed/torque table"
+  StageStatus status = StageStatus::not_available;
+  double seconds = 0;  ///< wall time [s] (provenance: not printed in the reports' body)
+  std::string detail;  ///< why skipped / not available, or a one-line summary
+  std::vector<std::string> check_ids;  ///< ids of the checks this stage added, in order
+  /// Hash of the stage's declared inputs (its Design sections and its upstream stages' hashes),
+  /// hex; the key of its cached result (check/stage_cache.hpp). Not serialised.
+  std::string input_hash;
+  bool reused = false;  ///< its result came from the cache (not serialised: the result is the same)
+};
+
+/// A note or assumption recorded by a stage.
+struct Note {
+  std::string stage;  ///< stage key ("belt"); "" for the pipeline itself
+  std::string text;
+};
+
+/// The shin's stress analyses (pipeline stage "shin"): the optimized design and the solid
+/// domain under every load case the design names (its own, then the `from: dynamics` ones the
+/// dynamics stage filled).
+struct ShinStressResult {
+  std::vector<analysis::ShinLoadCase> cases;  ///< every case analysed, in order
+  std::vector<std::string> sources;           ///< per case: "design" or "dynamics: <trajectory> at t = ..."
+  topopt::StressAnalysis optimized, solid;    ///< cases in Problem order (2D drops out-of-plane-only cases)
+  double optimized_volume = NAN, solid_volume = NAN;  ///< material volume sum x_e V_e [m^3]
+  double optimized_mass = NAN, solid_mass = NAN;      ///< volume x density x infill [kg]
+  std::string model;                          ///< "2D plane stress 40 x 160 elements (1 mm)"
+};
+
+/// Everything a design check found.
+struct Run {
+  Provenance provenance;
+  std::string design_text;          ///< the design file's exact text: the inputs, with units
+  std::vector<StageRecord> stages;  ///< run order
+  std::vector<Check> checks;        ///< every check, in stage order
+  std::vector<Note> notes;          ///< assumptions and remarks of every stage
+  // Each stage's typed result, filled by the pipeline when the stage ran (empty otherwise).
+  // reports::to_json() serialises each with its module's to_json() under the stage's key; the
+  // figures and tables of the report are drawn from them (reports/views.hpp).
+  // [stage results]
+  /// Belt stages, speed/torque table and its paper audit, requirements, both shafts and the
+  /// printed parts (analysis/belt/belt_checks.hpp). JSON keys "belt", "shafts", "printed_parts".
+  std::optional<belt::TransmissionResult> transmission;
+  std::optional<topopt::SimpResult> topopt;         ///< shin optimization; JSON "topopt"
+  std::optional<meshes::IsosurfaceResult> shin_mesh;  ///< shin.stl surface; JSON "shin_mesh"
+  std::optional<ShinStressResult> shin_stress;      ///< shin strength and stiffness; JSON "shin"
+  std::optional<mass::MassResult> mass;             ///< every body; JSON "mass"
+  /// Bench logs of the design's `tests:` overlaid and fitted, and the values the motor verdict
+  /// used; JSON "bench_tests".
+  std::optional<identify::BenchTestsResult> bench;
+  /// The dynamics model of the robot (body inertias from the mass stage), built once per run by
+  /// the "robot" stage and read by every later stage that needs it. Not serialised (robot.urdf
+  /// and robot.xml are its files).
+  std::optional<dynamics::BuiltRobot> robot;
+  std::optional<dynamics::MotorVerdict> motors;     ///< dynamics, simulations, verdict; JSON "motors"
+  std::optional<std::string> urdf;                  ///< robot.urdf text; JSON "urdf" (summary)
+  std::optional<std::string> mjcf;                  ///< robot.xml (MJCF) text (artifact only)
+  /// Sources of every design value and the measured dependence of the checks on each assumed
+  /// one (`blue check --assumptions`); JSON "assumptions".
+  std::optional<AssumptionRegister> assumptions;
+
+  /// Worst verdict over all checks (pass when there is none).
+  Verdict verdict() const { return overall_verdict(checks); }
+  /// The checks whose paper_value differs from the computed value by more than their
+  /// paper_tolerance, in stage order.
+  std::vector<const Check*> disagreements() const;
+  /// True when the design carries published values to compare with (a check's paper value,
+  /// a printed table, published zero-input angles): the reports show paper columns only then.
+  bool has_paper() const;
+  /// Remarks on the paper that are not a single check: rows of the paper's table that the
+  /// physics does not reproduce or that are not self-consistent (from the belt audit), and every
+  /// stage note that says the paper disagrees, differs or is inconsistent. In stage order.
+  std::vector<Note> paper_remarks() const;
+  /// The stage record with `key`, or nullptr.
+  const StageRecord* stage(const std::string& key) const;
+};
+
+/// Adds a stage's checks to `run` (appending, in order) and records their ids in the
+/// stage's record. Throws ComputationError for a duplicate check id (ids are stable keys).
+void add_checks(Run& run, StageRecord& stage, const std::vector<Check>& checks);
+
+}  // namespace blue::check
