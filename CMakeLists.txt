@@ -30,6 +30,7 @@ add_subdirectory(core)
 add_subdirectory(meshes)
 add_subdirectory(analysis)
 add_subdirectory(topopt)
+add_subdirectory(check)
 add_subdirectory(reports)
 add_subdirectory(tools)
 

@@ -1,5 +1,5 @@
 // The assumption register by perturbation: see assumptions.hpp.
-#include "tools/cli/assumptions.hpp"
+#include "check/assumptions.hpp"
 
 #include <algorithm>
 #include <chrono>
@@ -9,10 +9,8 @@
 #include <fmt/format.h>
 
 #include "core/input_error.hpp"
-#include "reports/review.hpp"
-#include "tools/cli/cli.hpp"
 
-namespace blue::cli {
+namespace blue::check {
 namespace {
 
 // "0.05 N*m*s/rad" -> (0.05, " N*m*s/rad"); a literal number with at most a plain unit after
@@ -50,10 +48,10 @@ bool perturbable(const design::ValueSource& v) {
 
 }  // namespace
 
-reports::AssumptionRegister build_assumption_register(const design::Design& design, const reports::Results& base,
-                                                      const PipelineOptions& pipeline, const RegisterOptions& options) {
+AssumptionRegister build_assumption_register(const design::Design& design, const Run& base,
+                                                      const Options& pipeline, const RegisterOptions& options) {
   const auto t0 = std::chrono::steady_clock::now();
-  reports::AssumptionRegister reg;
+  AssumptionRegister reg;
   reg.step = options.step;
   reg.values = design::design_sources(design.text, design.source_file);
   std::vector<const design::ValueSource*> todo;
@@ -70,19 +68,26 @@ reports::AssumptionRegister build_assumption_register(const design::Design& desi
     for (const std::string& p : options.only_under) list += (list.empty() ? "" : ", ") + p;
     reg.notes.push_back("only the assumed values under " + list + " were moved");
   }
-  PipelineOptions quiet = pipeline;
+  Options quiet = pipeline;
   quiet.quiet = true;
   std::size_t done = 0;
   for (const design::ValueSource* v : todo) {
     ++done;
-    reports::AssumptionInfluence a;
+    AssumptionInfluence a;
     a.source = *v;
     double x = 0;
     std::string rest;
     bool integer = false;
     literal(v->value, x, rest, integer);
-    progress(options.quiet, fmt::format("      assumptions {}/{}: {} = {}", done, todo.size(), v->path, v->value));
-    std::optional<reports::Results> moved;
+    if (!options.quiet && options.progress) {
+      ProgressEvent e;
+      e.stage = "assumptions";
+      e.index = done;
+      e.count = todo.size();
+      e.text = fmt::format("      assumptions {}/{}: {} = {}", done, todo.size(), v->path, v->value);
+      options.progress(e);
+    }
+    std::optional<Run> moved;
     std::string why;
     for (double sign : {1.0, -1.0}) {
       double y = x * (1 + sign * options.step);
@@ -95,10 +100,10 @@ reports::AssumptionRegister build_assumption_register(const design::Design& desi
       o.push_back({v->path, text});
       try {
         const design::Design d = design::load_design_text(design.text, design.source_file, o);
-        PipelineOptions po = quiet;
+        Options po = quiet;
         if (!reruns_topopt(v->path)) po.reuse = &base;
         po.reuse_mass = !reruns_mass(v->path);
-        moved = run_pipeline(d, po).results;
+        moved = run_check(d, po);
         ++reg.runs;
         a.perturbed_value = text;
         a.relative_change = (y - x) / x;
@@ -118,7 +123,7 @@ reports::AssumptionRegister build_assumption_register(const design::Design& desi
       const double u0 = utilisation(c), u1 = utilisation(*it);
       if (!std::isfinite(u0) || !std::isfinite(u1)) continue;
       // A value at round-off of zero (a zero torque computed as 5e-8 N*m) has no elasticity.
-      if (reports::below_noise_floor(c) || reports::below_noise_floor(*it)) continue;
+      if (below_noise_floor(c) || below_noise_floor(*it)) continue;
       // Nor does a check far from its limit on both sides of the step (below 0.1 % utilisation).
       if (std::max(u0, u1) < 1e-3) continue;
       const bool flip = it->verdict != c.verdict;
@@ -128,13 +133,13 @@ reports::AssumptionRegister build_assumption_register(const design::Design& desi
       a.influence = std::max(a.influence, std::abs(e));
       a.flips_verdict = a.flips_verdict || flip;
     }
-    std::stable_sort(a.affected.begin(), a.affected.end(), [](const reports::CheckResponse& p, const reports::CheckResponse& q) {
+    std::stable_sort(a.affected.begin(), a.affected.end(), [](const CheckResponse& p, const CheckResponse& q) {
       return std::abs(p.elasticity) > std::abs(q.elasticity);
     });
     reg.assumptions.push_back(std::move(a));
   }
   std::stable_sort(reg.assumptions.begin(), reg.assumptions.end(),
-                   [](const reports::AssumptionInfluence& p, const reports::AssumptionInfluence& q) {
+                   [](const AssumptionInfluence& p, const AssumptionInfluence& q) {
                      if (p.flips_verdict != q.flips_verdict) return p.flips_verdict;
                      return p.influence > q.influence;
                    });
@@ -149,4 +154,11 @@ reports::AssumptionRegister build_assumption_register(const design::Design& desi
   return reg;
 }
 
-}  // namespace blue::cli
+AssumptionRegister sources_register(const design::Design& design) {
+  AssumptionRegister reg;
+  reg.values = design::design_sources(design.text, design.source_file);
+  reg.notes.push_back("sources only: `blue check --assumptions` measures which checks depend on each assumed value");
+  return reg;
+}
+
+}  // namespace blue::check

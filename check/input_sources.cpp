@@ -1,5 +1,5 @@
 // Where every number on a check card comes from: see input_sources.hpp.
-#include "reports/input_sources.hpp"
+#include "check/input_sources.hpp"
 
 #include <algorithm>
 #include <cctype>
@@ -13,7 +13,7 @@
 #include "analysis/materials/material.hpp"
 #include "core/units.hpp"
 
-namespace blue::reports {
+namespace blue::check {
 namespace {
 
 // Words of an id or path, lower case, without a plural 's' ("stages[0]" -> "stage",
@@ -192,7 +192,7 @@ void trace_sources(std::vector<Check>& checks, const std::string& design_text, c
   }
 }
 
-void trace_sources(Results& results) {
+void trace_sources(Run& results) {
   trace_sources(results.checks, results.design_text, results.provenance.design_file, results.provenance.overrides);
   if (results.motors)
     trace_sources(results.motors->checks, results.design_text, results.provenance.design_file,
@@ -211,4 +211,4 @@ std::string source_text(const SourceRef& s) {
   return s.path.empty() ? s.kind : s.kind + ", " + source_where(s);
 }
 
-}  // namespace blue::reports
+}  // namespace blue::check

@@ -18,14 +18,14 @@
 #include <string>
 
 #include "core/check_result.hpp"
-#include "reports/results.hpp"
+#include "check/run.hpp"
 
-namespace blue::reports {
+namespace blue::check {
 
 /// Sets Check::input_sources and Check::limit_source of every check in `results`
 /// (its checks and the motor verdict's), from results.design_text and provenance.overrides.
 /// A design text that cannot be read leaves the sources unset (the run itself has read it).
-void trace_sources(Results& results);
+void trace_sources(Run& results);
 
 /// Traces the inputs and limits of `checks` against the design text (what trace_sources does
 /// for each list of checks).
@@ -39,4 +39,4 @@ std::string source_where(const SourceRef& s);
 /// "paper, requirements.max_operating_torque (line 30)", "computed", "library, silver_steel.yield_strength".
 std::string source_text(const SourceRef& s);
 
-}  // namespace blue::reports
+}  // namespace blue::check

@@ -79,4 +79,9 @@ bool below_noise_floor(const Check& c) {
   return c.value != 0.0 && std::abs(c.value) < kNoiseFloor * std::abs(c.limit);
 }
 
+std::string check_subsystem(const std::string& id) {
+  const auto dot = id.find('.');
+  return dot == std::string::npos ? id : id.substr(0, dot);
+}
+
 }  // namespace blue

@@ -25,7 +25,7 @@ Verdict worst(Verdict a, Verdict b);
 /// True for fail and invalid: the verdicts that make a program exit 1.
 bool is_failing(Verdict v);
 
-/// Where one input or limit of a check comes from (reports/input_sources.hpp traces it).
+/// Where one input or limit of a check comes from (check/input_sources.hpp traces it).
 struct SourceRef {
   /// "paper", "datasheet", "standard", "assumed", "noted", "not stated" (a design value, by its
   /// comment), "set" (a `--set` override), "library" (a built-in material or motor entry),
@@ -109,6 +109,10 @@ double utilisation(const Check& check);
 
 /// The worst verdict over a list (pass for an empty list).
 Verdict overall_verdict(const std::vector<Check>& checks);
+
+/// The subsystem of a check: its id up to the first '.' ("motor.r_knee.peak_torque" ->
+/// "motor"); the whole id when it has no '.'.
+std::string check_subsystem(const std::string& check_id);
 
 /// A relative noise floor: a check value with |value| < kNoiseFloor * |limit| is round-off of
 /// a zero (4.97e-8 N*m of gravity torque on a straight knee, 1e-16 mm of COM offset).

@@ -1,150 +1,46 @@
 #pragma once
-/// The ONE value a `blue check` run produces: provenance, every check in stage order, each
-/// stage's typed result, the notes and assumptions, and the disagreements with the paper.
-/// `blue check --json` and results.json are its serialisation (to_json); the terminal table,
-/// report.html and report.md are renderings of it (reports/render.hpp). Nothing here
-/// computes physics: the stages fill it (tools/cli/pipeline.cpp), the writers only read it.
+/// The JSON of a design check's Run (check/run.hpp): results.json and `blue check --json`.
+/// The Run, its stage records, notes and typed stage results live in check/; reports/ renders
+/// them. `Results` is the reports' name for a check::Run.
 #include <nlohmann/json.hpp>
 
-#include <optional>
-#include <string>
-#include <utility>
-#include <vector>
-
-#include "core/check_result.hpp"
-#include "analysis/belt/belt_checks.hpp"
-#include "analysis/dynamics/motors.hpp"
-#include "analysis/mass/bodies.hpp"
-#include "analysis/shin/shin_spec.hpp"
-#include "reports/assumptions.hpp"
-#include "reports/bench_tests.hpp"
-#include "meshes/isosurface/density_isosurface.hpp"
-#include "topopt/fe/stress.hpp"
-#include "topopt/simp.hpp"
+#include "check/run.hpp"
+#include "core/check_json.hpp"
 
 namespace blue::reports {
 
-/// Where a result came from: enough to reproduce the run.
-struct Provenance {
-  std::string tool_version;   ///< `blue --version` (CMake PROJECT_VERSION)
-  std::string git_revision;   ///< `git describe --always --dirty` at build time, or "unknown"
-  std::string build_state;    ///< "clean" (no change to tracked files at build time), "dirty",
-                              ///< or "unknown" (built outside a git checkout)
-  std::string design_name;    ///< design.name (user text: escaped by every writer)
-  std::string design_file;    ///< path given by the user or "<embedded BLUE design>"
-  std::string design_sha256;  ///< SHA-256 of the design file's exact bytes (Design::sha256)
-  // Review fields of the design (design.revision, .author, .checker, .approver; "" = not given).
-  std::string revision, author, checker, approver;
-  std::string date;           ///< UTC, ISO 8601 ("2025-01-31T12:00:00Z"); the only line that
-                              ///< differs between two runs of the same design and options
-  std::string machine;        ///< host name, OS, architecture, hardware threads
-  /// Command-line options that shape the results, in a fixed order ("topopt" -> "2d").
-  std::vector<std::pair<std::string, std::string>> options;
-  /// `--set` overrides applied to the design file, in order (path, value as given).
-  std::vector<std::pair<std::string, std::string>> overrides;
-};
-
-/// Fills tool_version, git_revision, build_state, date (now, UTC) and machine; the caller sets the design
-/// fields and the options.
-Provenance current_provenance();
-
-/// What happened to one stage of the pipeline.
-enum class StageStatus {
-  ran,            ///< ran; its checks and result are in the Results
-  not_available,  ///< the toolkit does not have this stage yet (reason in `detail`)
-  skipped,        ///< not run for this design (section missing, or an input stage absent)
-};
-
-/// "ran" / "not available" / "skipped".
-const char* to_string(StageStatus s);
-
-/// One stage of the pipeline, in run order.
-struct StageRecord {
-  std::string key;     ///< JSON section key of its result: "belt", "shaft", "topopt", ...
-  std::string title;   ///< "Belt stages and speed/torque table"
-  StageStatus status = StageStatus::not_available;
-  double seconds = 0;  ///< wall time [s] (provenance: not printed in the reports' body)
-  std::string detail;  ///< why skipped / not available, or a one-line summary
-  std::vector<std::string> check_ids;  ///< ids of the checks this stage added, in order
-};
-
-/// A note or assumption recorded by a stage.
-struct Note {
-  std::string stage;  ///< stage key ("belt"); "" for the pipeline itself
-  std::string text;
-};
-
-/// The shin's stress analyses (pipeline stage "shin"): the optimized design and the solid
-/// domain under every load case the design names (its own, then the `from: dynamics` ones the
-/// dynamics stage filled).
-struct ShinStressResult {
-  std::vector<analysis::ShinLoadCase> cases;  ///< every case analysed, in order
-  std::vector<std::string> sources;           ///< per case: "design" or "dynamics: <trajectory> at t = ..."
-  topopt::StressAnalysis optimized, solid;    ///< cases in Problem order (2D drops out-of-plane-only cases)
-  double optimized_volume = NAN, solid_volume = NAN;  ///< material volume sum x_e V_e [m^3]
-  double optimized_mass = NAN, solid_mass = NAN;      ///< volume x density x infill [kg]
-  std::string model;                          ///< "2D plane stress 40 x 160 elements (1 mm)"
-};
-
-/// Everything a `blue check` run found.
-struct Results {
-  Provenance provenance;
-  std::string design_text;          ///< the design file's exact text: the inputs, with units
-  std::vector<StageRecord> stages;  ///< run order
-  std::vector<Check> checks;        ///< every check, in stage order
-  std::vector<Note> notes;          ///< assumptions and remarks of every stage
-  // Each stage's typed result, filled by the pipeline when the stage ran (empty otherwise).
-  // to_json() serialises each with its module's to_json() under the stage's key; the
-  // figures and tables of the report are drawn from them (reports/views.hpp).
-  // [stage results]
-  /// Belt stages, speed/torque table and its paper audit, requirements, both shafts and the
-  /// printed parts (analysis/belt/belt_checks.hpp). JSON keys "belt", "shafts", "printed_parts".
-  std::optional<belt::TransmissionResult> transmission;
-  std::optional<topopt::SimpResult> topopt;         ///< shin optimization; JSON "topopt"
-  std::optional<meshes::IsosurfaceResult> shin_mesh;  ///< shin.stl surface; JSON "shin_mesh"
-  std::optional<ShinStressResult> shin_stress;      ///< shin strength and stiffness; JSON "shin"
-  std::optional<mass::MassResult> mass;             ///< every body; JSON "mass"
-  /// Bench logs of the design's `tests:` overlaid and fitted, and the values the motor verdict
-  /// used; JSON "bench_tests".
-  std::optional<BenchTestsResult> bench;
-  std::optional<dynamics::MotorVerdict> motors;     ///< dynamics, simulations, verdict; JSON "motors"
-  std::optional<std::string> urdf;                  ///< robot.urdf text; JSON "urdf" (summary)
-  /// Sources of every design value and the measured dependence of the checks on each assumed
-  /// one (`blue check --assumptions`); JSON "assumptions".
-  std::optional<AssumptionRegister> assumptions;
-
-  /// Worst verdict over all checks (pass when there is none).
-  Verdict verdict() const { return overall_verdict(checks); }
-  /// The checks whose paper_value differs from the computed value by more than their
-  /// paper_tolerance, in stage order.
-  std::vector<const Check*> disagreements() const;
-  /// True when the design carries published values to compare with (a check's paper value,
-  /// a printed table, published zero-input angles): the reports show paper columns only then.
-  bool has_paper() const;
-  /// Remarks on the paper that are not a single check: rows of the paper's table that the
-  /// physics does not reproduce or that are not self-consistent (from the belt audit), and every
-  /// stage note that says the paper disagrees, differs or is inconsistent. In stage order.
-  std::vector<Note> paper_remarks() const;
-  /// The stage record with `key`, or nullptr.
-  const StageRecord* stage(const std::string& key) const;
-};
-
-/// Adds a stage's checks to `results` (appending, in order) and records their ids in the
-/// stage's record. Throws ComputationError for a duplicate check id (ids are stable keys).
-void add_checks(Results& results, StageRecord& stage, const std::vector<Check>& checks);
+using Results = check::Run;
+using check::Note;
+using check::Provenance;
+using check::Run;
+using check::ShinStressResult;
+using check::StageRecord;
+using check::StageStatus;
+using check::add_checks;
+using check::current_provenance;
+using check::to_string;
+// The typed results of the bench and assumptions stages, as the report writers name them.
+using check::AssumptionInfluence;
+using check::AssumptionRegister;
+using check::CheckResponse;
+using check::assumptions_of;
+using identify::AppliedValue;
+using identify::BenchTestResult;
+using identify::BenchTestsResult;
+using identify::VerdictChange;
+using identify::applied_overrides;
+using identify::bench_fit_json;
+using identify::bench_summary;
+using check::to_json;
+using identify::to_json;
 
 /// Version of the results.json layout: raised when a key changes meaning or goes away (keys
 /// are only ever added within a version). 2: utilisation, counts, failures, root_causes,
 /// cause_id, the `invalid` verdict, design metadata and build state in provenance.
 constexpr int kResultsSchemaVersion = 2;
 
-/// JSON of one check: id, title, basis, equation, inputs [{name, value, unit}], value, unit,
-/// limit, sense ("at_most" | "at_least"), margin (null when unloaded: infinite margin),
-/// verdict ("pass" | "warn" | "fail" | "invalid"), utilisation (null when infinite),
-/// below_noise_floor, subsystem (the id's first part), cause_id (the id when the check is its
-/// own root cause), cause and action (when the stage set them), paper_value (null when none),
-/// paper_difference (relative, null when none), disagrees_with_paper, notes.
-nlohmann::json to_json(const Check& check);
+// JSON of one check: the one writer, core/check_json.hpp.
+using blue::to_json;
 
 /// The whole document printed by `blue check --json` and written to results.json:
 /// { schema_version, verdict, counts {checks, pass, warn, fail, invalid}, failures [ids, worst

@@ -23,11 +23,6 @@ const char* const kSourceDefinition =
     "equation, an earlier stage, or a default of the method named in the card's basis). Traced by value and unit; when several stated values are equal, "
     "the one whose path names the check is shown and the others are counted.";
 
-std::string subsystem(const std::string& id) {
-  const auto dot = id.find('.');
-  return dot == std::string::npos ? id : id.substr(0, dot);
-}
-
 double display_value(const Check& c) { return below_noise_floor(c) ? 0.0 : c.value; }
 
 std::string format_utilisation(const Check& c) {

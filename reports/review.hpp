@@ -11,9 +11,8 @@
 
 namespace blue::reports {
 
-/// The subsystem of a check: its id up to the first '.' ("motor.r_knee.peak_torque" ->
-/// "motor"); the whole id when it has no '.'.
-std::string subsystem(const std::string& check_id);
+/// The subsystem of a check: its id up to the first '.' (core/check_result.hpp).
+inline std::string subsystem(const std::string& check_id) { return check_subsystem(check_id); }
 
 // The noise floor of a check value (core/check_result.hpp).
 using blue::below_noise_floor;
@@ -32,7 +31,7 @@ std::string display_margin(const Check& check);
 
 /// The sentence that defines utilisation, printed once in every report.
 extern const char* const kUtilisationDefinition;
-/// What the Source column of a check card means (reports/input_sources.hpp).
+/// What the Source column of a check card means (check/input_sources.hpp).
 extern const char* const kSourceDefinition;
 
 /// Verdict severity for ordering: invalid 0, fail 1, warn 2, pass 3.

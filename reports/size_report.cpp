@@ -1,5 +1,5 @@
 // `blue size` output: see size_report.hpp.
-#include "tools/cli/sizing/size_report.hpp"
+#include "reports/size_report.hpp"
 
 #include <algorithm>
 #include <cmath>

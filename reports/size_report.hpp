@@ -6,7 +6,7 @@
 
 #include <string>
 
-#include "tools/cli/sizing/search.hpp"
+#include "check/sizing/search.hpp"
 
 namespace blue::sizing {
 

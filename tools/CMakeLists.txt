@@ -1,12 +1,10 @@
 # The `blue` program: a thin layer that parses the command line, loads the design, runs
-# the pipeline stages and hands their results to the writers. blue_cli holds all of it
+# the check library (check/) and hands its Run to the writers (reports/). blue_cli holds all of it
 # except main(), so tests can run commands in-process.
 add_library(blue_cli
   cli/cli.cpp
   cli/design_option.cpp
   cli/cmd_check.cpp
-  cli/pipeline.cpp
-  cli/assumptions.cpp
   cli/cmd_init.cpp
   cli/cmd_migrate.cpp
   cli/cmd_catalogue.cpp
@@ -18,13 +16,9 @@ add_library(blue_cli
   cli/cmd_dynamics.cpp
   cli/cmd_fit.cpp
   cli/cmd_diff.cpp
-  cli/cmd_size.cpp
-  cli/sizing/space.cpp
-  cli/sizing/search.cpp
-  cli/sizing/sized_design.cpp
-  cli/sizing/size_report.cpp)
+  cli/cmd_size.cpp)
 target_include_directories(blue_cli PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(blue_cli PUBLIC blue::reports blue::analysis blue::topopt blue::meshes CLI11::CLI11 nlohmann_json::nlohmann_json fmt::fmt)
+target_link_libraries(blue_cli PUBLIC blue::reports blue::check blue::analysis blue::topopt blue::meshes CLI11::CLI11 nlohmann_json::nlohmann_json fmt::fmt)
 target_compile_definitions(blue_cli PRIVATE BLUE_VERSION="${PROJECT_VERSION}")
 blue_warnings(blue_cli)
 if(TARGET blue_topopt_petsc)  # --solver petsc (topopt/petsc), when PETSc is found

@@ -424,44 +424,58 @@ double design_belt_reduction(const design::Design& d, std::string* source) {
   return fallback_belt_reduction(d.dynamics->motor);
 }
 
+BuiltRobot build_robot(const DynamicsSpec& spec, double belt_reduction, std::string belt_reduction_source,
+                       const std::vector<NamedInertial>* inertials) {
+  BuiltRobot b;
+  b.belt_reduction = belt_reduction;
+  b.belt_reduction_source = std::move(belt_reduction_source);
+  b.actuators = build_actuators(spec, b.belt_reduction);
+  b.model = build_model(spec, b.actuators, inertials);
+  return b;
+}
+
 BuiltRobot build_robot(const design::Design& d, const std::vector<NamedInertial>* inertials) {
   if (!d.dynamics)
     throw InputError(d.source_file + ": the design has no 'robot' section (and motor, driver, control, trajectories); "
                      "the dynamics stage needs them");
-  BuiltRobot b;
-  b.belt_reduction = design_belt_reduction(d, &b.belt_reduction_source);
-  b.actuators = build_actuators(*d.dynamics, b.belt_reduction);
-  b.model = build_model(*d.dynamics, b.actuators, inertials);
-  return b;
+  std::string source;
+  const double reduction = design_belt_reduction(d, &source);
+  return build_robot(*d.dynamics, reduction, std::move(source), inertials);
 }
 
-MotorVerdict run_motor_verdict(const design::Design& d, const std::vector<NamedInertial>* inertials,
-                               const VerdictOptions& options) {
-  const BuiltRobot b = build_robot(d, inertials);
-  MotorVerdict v = motor_verdict(b.model, b.actuators, *d.dynamics, d.requirements, options);
+MotorVerdict run_motor_verdict(const BuiltRobot& b, const DynamicsSpec& spec, const design::Requirements& requirements,
+                               bool extracted_inertials, const VerdictOptions& options) {
+  MotorVerdict v = motor_verdict(b.model, b.actuators, spec, requirements, options);
   v.belt_reduction_source = b.belt_reduction_source;
-  v.inertia_source = inertials ? "mass-properties extractor" : "design robot.bodies (fallback values)";
+  v.inertia_source = extracted_inertials ? "mass-properties extractor" : "design robot.bodies (fallback values)";
   v.notes.push_back("belt reduction " + fmt(b.belt_reduction, 5) + " from " + b.belt_reduction_source);
   v.notes.push_back("body inertials from " + v.inertia_source);
-  if (d.transmission && !d.dynamics->motor.belt_stages.empty()) {
-    const double fb = fallback_belt_reduction(d.dynamics->motor);
+  // (When the reduction is the fallback's own, the two agree and nothing is said.)
+  if (!spec.motor.belt_stages.empty()) {
+    const double fb = fallback_belt_reduction(spec.motor);
     if (std::abs(fb - b.belt_reduction) > 1e-9 * b.belt_reduction)
       v.notes.push_back("motor.belt_stages gives a reduction of " + fmt(fb, 5) +
                         ", which differs from the transmission section's; the transmission section is used");
   }
   v.notes.push_back("computed-torque control plus β q̇ (compensate_damping), and the rotor's reflected inertia "
                     "N² J_m in D");
-  v.notes.push_back("the model pins the base body (" + d.dynamics->robot.base_body + ") only: in every trajectory the "
+  v.notes.push_back("the model pins the base body (" + spec.robot.base_body + ") only: in every trajectory the "
                     "far end of the chain carries no ground reaction, so the joints near the base lift the whole "
                     "robot (single support, a worst case for motions a real robot would do in double support)");
   if (!v.actuators.empty()) {
     const Actuator& a = v.actuators[0];
-    v.notes.push_back("required output speed " + fmt(d.requirements.min_output_speed * kRpm, 4) + " rpm: with the belt reduction " +
-                      fmt(b.belt_reduction, 4) + " it needs " + fmt(d.requirements.min_output_speed * kRpm * b.belt_reduction, 4) +
+    v.notes.push_back("required output speed " + fmt(requirements.min_output_speed * kRpm, 4) + " rpm: with the belt reduction " +
+                      fmt(b.belt_reduction, 4) + " it needs " + fmt(requirements.min_output_speed * kRpm * b.belt_reduction, 4) +
                       " rpm at the gear motor; this motor's no-load joint speed at the supply is " +
                       fmt(no_load_joint_speed(a) * kRpm, 4) + " rpm");
   }
   return v;
+}
+
+MotorVerdict run_motor_verdict(const design::Design& d, const std::vector<NamedInertial>* inertials,
+                               const VerdictOptions& options) {
+  const BuiltRobot b = build_robot(d, inertials);
+  return run_motor_verdict(b, *d.dynamics, d.requirements, inertials != nullptr, options);
 }
 
 std::vector<NamedInertial> inertials_from(const mass::MassResult& m, const DynamicsSpec& spec) {

@@ -123,12 +123,6 @@ MotorVerdict motor_verdict(const Model& model, const std::vector<Actuator>& actu
 /// module), else the motor section's fallback tooth counts. `source` receives which.
 double design_belt_reduction(const design::Design& design, std::string* source = nullptr);
 
-/// Builds model and actuators from the design (inertials: the mass-properties extractor's
-/// per-body results, in q order, or nullptr for the design's fallback values) and runs the
-/// verdict. Throws InputError when the design has no robot section.
-MotorVerdict run_motor_verdict(const design::Design& design, const std::vector<NamedInertial>* inertials = nullptr,
-                               const VerdictOptions& options = {});
-
 /// The model and actuators exactly as run_motor_verdict builds them.
 struct BuiltRobot {
   Model model;
@@ -136,6 +130,26 @@ struct BuiltRobot {
   double belt_reduction = NAN;
   std::string belt_reduction_source;
 };
+
+/// Builds model and actuators from the dynamics spec, the belt reduction N (over every stage)
+/// and where it came from ("transmission.stages (belt module)"), and the inertials (the
+/// mass-properties extractor's per-body results, in q order, or nullptr for the spec's
+/// fallback values).
+BuiltRobot build_robot(const DynamicsSpec& spec, double belt_reduction, std::string belt_reduction_source,
+                       const std::vector<NamedInertial>* inertials = nullptr);
+
+/// The verdict on a built robot (built once: the check keeps it), with its notes (belt
+/// reduction and inertia sources, the control law, the pinned base). `extracted_inertials`:
+/// the model's inertials came from the mass-properties extractor (else the spec's fallbacks).
+MotorVerdict run_motor_verdict(const BuiltRobot& robot, const DynamicsSpec& spec,
+                               const design::Requirements& requirements, bool extracted_inertials,
+                               const VerdictOptions& options = {});
+
+/// Builds model and actuators from the design (inertials: the mass-properties extractor's
+/// per-body results, in q order, or nullptr for the design's fallback values) and runs the
+/// verdict. Throws InputError when the design has no robot section.
+MotorVerdict run_motor_verdict(const design::Design& design, const std::vector<NamedInertial>* inertials = nullptr,
+                               const VerdictOptions& options = {});
 BuiltRobot build_robot(const design::Design& design, const std::vector<NamedInertial>* inertials = nullptr);
 
 /// The mass-properties extractor's per-body results as the Model's inertials, in q order

@@ -1,8 +1,8 @@
 // The `blue size` search: see search.hpp. Enumeration in two levels (dynamics combinations
 // outside, closed-form transmission combinations inside), bounded bookkeeping, confirmation.
-#include "tools/cli/sizing/search.hpp"
+#include "check/sizing/search.hpp"
 
-#include "reports/input_sources.hpp"
+#include "check/input_sources.hpp"
 
 #include <algorithm>
 #include <atomic>
@@ -17,9 +17,8 @@
 #include "analysis/dynamics/spec.hpp"
 #include "core/input_error.hpp"
 #include "analysis/loads/actuator_loads.hpp"
-#include "reports/render.hpp"
-#include "reports/views.hpp"
-#include "tools/cli/pipeline.hpp"
+#include "core/format.hpp"
+#include "check/pipeline.hpp"
 
 namespace blue::sizing {
 namespace {
@@ -68,12 +67,12 @@ std::vector<std::string> stated_inputs(const Check& c) {
     const SourceRef& s = c.input_sources[i];
     if (s.kind == "computed") continue;
     const Quantity& q = c.inputs[i];
-    out.push_back(q.name + " = " + reports::format_number(q.value, 4) + (q.unit.empty() ? "" : " " + q.unit) + " (" +
-                  reports::source_text(s) + ")");
+    out.push_back(q.name + " = " + format_number(q.value, 4) + (q.unit.empty() ? "" : " " + q.unit) + " (" +
+                  check::source_text(s) + ")");
   }
   if (c.limit_source && c.limit_source->kind != "computed")
-    out.push_back("limit " + reports::format_number(c.limit, 4) + (c.unit.empty() ? "" : " " + c.unit) + " (" +
-                  reports::source_text(*c.limit_source) + ")");
+    out.push_back("limit " + format_number(c.limit, 4) + (c.unit.empty() ? "" : " " + c.unit) + " (" +
+                  check::source_text(*c.limit_source) + ")");
   return out;
 }
 
@@ -213,7 +212,7 @@ std::vector<design::Override> SearchResult::overrides(const Candidate& c) const 
   return o;
 }
 
-Candidate summarise(const std::vector<Check>& checks, const reports::Results& results) {
+Candidate summarise(const std::vector<Check>& checks, const check::Run& results) {
   Candidate c;
   c.mass = results.mass ? results.mass->total_mass : NAN;
   for (const Check& ch : checks) {
@@ -263,9 +262,9 @@ SearchResult run_search(const design::Design& design, const Space& space, const 
   auto t0 = Clock::now();
   say("blue size: full check of the design as given (shin optimization included) ...");
   {
-    cli::PipelineOptions po;
+    check::Options po;
     po.quiet = true;
-    r.baseline = cli::run_pipeline(design, po).results;
+    r.baseline = check::run_check(design, po);
   }
   r.baseline_summary = summarise(r.baseline.checks, r.baseline);
   r.baseline_seconds = since(t0);
@@ -318,8 +317,8 @@ SearchResult run_search(const design::Design& design, const Space& space, const 
       last_report = Clock::now();
       std::string best = "none passing yet";
       if (!r.top.empty())
-        best = "best " + reports::format_quantity(r.top.front().mass, "kg", 4) + ", smallest margin " +
-               reports::format_number(100 * r.top.front().min_margin, 3) + " %";
+        best = "best " + format_quantity(r.top.front().mass, "kg", 4) + ", smallest margin " +
+               format_number(100 * r.top.front().min_margin, 3) + " %";
       else if (!r.misses.empty())
         best = "none passing yet; best miss " + std::to_string(r.misses.front().failing) + " failing checks";
       say("blue size: screened " + std::to_string(r.screened) + " / " + std::to_string(total) + " candidates (" +
@@ -346,7 +345,7 @@ SearchResult run_search(const design::Design& design, const Space& space, const 
       // its own candidates).
       std::vector<Check> other;  // checks of every stage but the transmission
       std::optional<loads::ActuatorLoads> loads;
-      std::optional<reports::Results> outer;
+      std::optional<check::Run> outer;
       std::string outer_error;
       try {
         std::vector<design::Override> ov;
@@ -355,11 +354,11 @@ SearchResult run_search(const design::Design& design, const Space& space, const 
           ov.insert(ov.end(), x.begin(), x.end());
         }
         const design::Design d = load_candidate(design, ov);
-        cli::PipelineOptions po;
+        check::Options po;
         po.quiet = true;
         po.reuse = &r.baseline;
         po.reuse_mass = reuse_mass;
-        outer = cli::run_pipeline(d, po).results;
+        outer = check::run_check(d, po);
         std::set<std::string> tids;
         if (outer->transmission)
           for (const Check& ch : outer->transmission->checks) tids.insert(ch.id);
@@ -483,11 +482,11 @@ SearchResult run_search(const design::Design& design, const Space& space, const 
           Candidate probe;
           probe.choice = choice;
           const design::Design d = load_candidate(design, r.overrides(probe));
-          cli::PipelineOptions po;
+          check::Options po;
           po.quiet = true;
           po.reuse = &r.baseline;
           po.reuse_mass = true;  // a joint's motor does not change the bodies
-          const reports::Results res = cli::run_pipeline(d, po).results;
+          const check::Run res = check::run_check(d, po);
           checks = res.checks;
           c = summarise(checks, res);
         } catch (const std::exception& e) {
@@ -538,9 +537,9 @@ SearchResult run_search(const design::Design& design, const Space& space, const 
     try {
       const std::string text = sized_design_text(design, r, c);
       const design::Design d = design::load_design_text(text, "sized.yaml");
-      cli::PipelineOptions po;
+      check::Options po;
       po.quiet = true;
-      const reports::Results full = cli::run_pipeline(d, po).results;
+      const check::Run full = check::run_check(d, po);
       cf.full = summarise(full.checks, full);
       cf.full.choice = c.choice;
       for (const Check& ch : full.checks) {
@@ -556,7 +555,7 @@ SearchResult run_search(const design::Design& design, const Space& space, const 
     cf.seconds = since(tc);
     const bool ok = cf.full.error.empty() && cf.full.passes();
     say(std::string("blue size: confirmation ") + std::to_string(runs) + (ok ? " passes" : " fails") + " (" +
-        reports::format_number(cf.seconds, 3) + " s)");
+        format_number(cf.seconds, 3) + " s)");
     r.confirmations.push_back(cf);
     if (ok && !c.passes()) continue;  // a miss that passes in full is still reported, not chosen
     if (ok) {

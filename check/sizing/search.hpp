@@ -5,11 +5,11 @@
 /// Method. Every variable is discrete (catalogue motors, stock pulleys, stock belt widths,
 /// stock bar sizes, listed currents), so the search is an exhaustive enumeration of the
 /// product, in two nested levels, then a full check of the best few:
-///   1) baseline: the whole pipeline (tools/cli/pipeline.hpp) on the design as given, the
+///   1) baseline: the whole pipeline (check/pipeline.hpp) on the design as given, the
 ///      shin topology optimization included (~9 s); its shin result is reused below.
 ///   2) screening, outer level: each combination of the variables that reach the dynamics
 ///      (Reach::dynamics: motor, current limit, tooth counts, ...) runs the same pipeline with
-///      the baseline's shin optimization (PipelineOptions::reuse, reuse_mass): mass properties,
+///      the baseline's shin optimization (check::Options::reuse, reuse_mass): mass properties,
 ///      dynamics and motor verdict, transmission, shin strength; the closed-form variables stay
 ///      at the design's own values there.
 ///   3) screening, inner level: each combination of the closed-form variables
@@ -42,8 +42,8 @@
 #include <vector>
 
 #include "analysis/design/design.hpp"
-#include "reports/results.hpp"
-#include "tools/cli/sizing/space.hpp"
+#include "check/run.hpp"
+#include "check/sizing/space.hpp"
 
 namespace blue::sizing {
 
@@ -104,7 +104,7 @@ struct CheckBest {
   double margin_min = INFINITY, margin_max = -INFINITY;
   unsigned long long seen = 0;      ///< candidates that produced this check
   bool ever_valid = false;          ///< some candidate's verdict was not invalid
-  /// The baseline check's inputs and limit that the design states (reports/input_sources.hpp),
+  /// The baseline check's inputs and limit that the design states (check/input_sources.hpp),
   /// as "P = 8 W (assumed, transmission.input_power (line 261))": what a check the space cannot
   /// move rests on.
   std::vector<std::string> stated_inputs;
@@ -125,7 +125,7 @@ struct Confirmation {
 struct SearchResult {
   Space space;
   Objective objective = Objective::mass;
-  reports::Results baseline;          ///< the full check of the design as given
+  check::Run baseline;          ///< the full check of the design as given
   Candidate baseline_summary;
   std::vector<Candidate> top;         ///< best screened passing candidates, objective order (<= top_n)
   std::vector<Candidate> misses;      ///< when fewer than top_n pass: least failing checks, then least shortfall
@@ -152,7 +152,7 @@ constexpr std::size_t kCloudPoints = 2048;
 constexpr std::size_t kErrorSamples = 20;
 
 /// Summarises a Results value as a candidate (mass, smallest margin, failing count).
-Candidate summarise(const std::vector<Check>& checks, const reports::Results& results);
+Candidate summarise(const std::vector<Check>& checks, const check::Run& results);
 
 /// Runs the search (method above) on `design` (its `--set` overrides kept under every candidate).
 /// Throws InputError for an empty or too large space, or when the design as given cannot be

@@ -10,7 +10,7 @@
 
 #include "core/input_error.hpp"
 #include "core/units.hpp"
-#include "tools/cli/sizing/search.hpp"
+#include "check/sizing/search.hpp"
 
 namespace blue::sizing {
 namespace {

@@ -1,4 +1,4 @@
-#include "tools/cli/sizing/space.hpp"
+#include "check/sizing/space.hpp"
 
 #include <algorithm>
 #include <cctype>

@@ -38,14 +38,3 @@ blue_add_test(NAME test_tools_cli
   LIBS blue::analysis nlohmann_json::nlohmann_json)
 target_compile_definitions(test_tools_cli PRIVATE BLUE_EXE="$<TARGET_FILE:blue>")
 add_dependencies(test_tools_cli blue)
-
-# The assumption register (`blue check --assumptions`), in-process.
-blue_add_test(NAME test_tools_assumptions
-  SOURCES assumptions.test.cpp
-  LIBS blue_cli)
-
-# blue size: the search on a hand-enumerable belt space, the full-check guarantee, --vary.
-blue_add_test(NAME test_tools_sizing
-  SOURCES sizing/search.test.cpp
-  LIBS blue_cli)
-target_compile_definitions(test_tools_sizing PRIVATE BLUE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

@@ -45,7 +45,7 @@ blue_warnings(bench_check)
 # blue size: screening throughput on the BLUE default space and memory over 10,000 candidates
 # (bench_size [--quick] [--threads N]).
 add_executable(bench_size size/bench_size.cpp)
-target_link_libraries(bench_size PRIVATE blue_cli)
+target_link_libraries(bench_size PRIVATE blue::check)
 blue_warnings(bench_size)
 # PETSc backend benchmark (bench_petsc NELX NELY NELZ [--iters N] [--runs R] [--mgcg], under
 # mpirun -n K) when PETSc is found; compare_peer.sh runs it next to TopOpt_in_PETSc.

@@ -113,6 +113,11 @@ void progress(bool quiet, const std::string& line) {
   if (!quiet) std::cerr << line << std::endl;
 }
 
+check::Progress progress_printer(bool quiet) {
+  if (quiet) return {};
+  return [](const check::ProgressEvent& e) { progress(false, e.text); };
+}
+
 const char* exit_code_text() {
   // Lines under 76 characters: CLI11 re-wraps longer footer lines.
   return "Exit codes: 0 every check passes (warnings included), 1 a check fails,\n"

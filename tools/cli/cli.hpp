@@ -12,6 +12,7 @@
 #include <string>
 
 #include "analysis/design/design.hpp"
+#include "check/pipeline.hpp"
 #include "core/units.hpp"
 
 namespace blue::cli {
@@ -37,6 +38,8 @@ void require_finite_json(const nlohmann::json& j, const std::string& path = "$")
 
 /// Progress on stderr for anything that takes more than a moment; silent with --quiet.
 void progress(bool quiet, const std::string& line);
+/// The check library's progress events as those lines (nothing when quiet).
+check::Progress progress_printer(bool quiet);
 
 // Subcommand registration: one function per tools/cli/cmd_<name>.cpp.
 void register_check(CLI::App& app, Cli& cli);     // blue check
@@ -52,7 +55,7 @@ void register_mass(CLI::App& app, Cli& cli);      // blue mass
 void register_topopt(CLI::App& app, Cli& cli);    // blue topopt 2d|3d
 void register_dynamics(CLI::App& app, Cli& cli);  // blue dynamics, blue motors, blue export urdf
 void register_fit(CLI::App& app, Cli& cli);       // blue fit (bench log -> identified parameters)
-void register_size(CLI::App& app, Cli& cli);      // blue size (design search: tools/cli/sizing)
+void register_size(CLI::App& app, Cli& cli);      // blue size (design search: check/sizing)
 
 /// The exit codes, as `blue --help` and the README state them.
 const char* exit_code_text();

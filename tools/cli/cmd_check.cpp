@@ -7,8 +7,8 @@
 #include "reports/render.hpp"
 #include "tools/cli/cli.hpp"
 #include "tools/cli/design_option.hpp"
-#include "tools/cli/assumptions.hpp"
-#include "tools/cli/pipeline.hpp"
+#include "check/assumptions.hpp"
+#include "check/pipeline.hpp"
 #include "reports/views.hpp"
 
 namespace blue::cli {
@@ -69,53 +69,51 @@ void register_check(CLI::App& app, Cli& cli) {
     if (!args->assumptions_under.empty() && !args->assumptions)
       throw InputError("--assumptions-under needs --assumptions");
     const design::Design design = load_design_with_overrides(args->design, args->set);
-    PipelineOptions options;
+    check::Options options;
     options.quiet = args->quiet;
-    options.topopt = args->topopt == "3d" ? TopoptMode::three_d : TopoptMode::two_d;
-    check_input_files(design);  // before --out is created: a bad design leaves nothing behind
+    options.topopt = args->topopt == "3d" ? check::TopoptMode::three_d : check::TopoptMode::two_d;
+    check::check_input_files(design);  // before --out is created: a bad design leaves nothing behind
     if (!args->out.empty()) require_writable_dir(args->out, "--out", /*create=*/true);
 
-    // 2) Run every stage into one Results value.
-    PipelineOutput out = run_pipeline(design, options);
+    // 2) Run every stage into one Run value.
+    check::Run run = check::run_check(design, options, progress_printer(args->quiet));
     // The design's review fields (revision, author, checker, approver) go to the header.
-    reports::Provenance& p = out.results.provenance;
+    check::Provenance& p = run.provenance;
     p.revision = design.revision;
     p.author = design.author;
     p.checker = design.checker;
     p.approver = design.approver;
     // The assumption register (sources always; the measured dependence with --assumptions).
     {
-      RegisterOptions ro;
+      check::RegisterOptions ro;
       ro.step = args->assumption_step / 100;
       ro.quiet = args->quiet;
+      ro.progress = progress_printer(args->quiet);
       ro.only_under = args->assumptions_under;
       if (args->assumptions) {
         progress(args->quiet, "assumptions: moving each assumed value by " + reports::format_number(args->assumption_step, 3) +
                                   " % and checking again ...");
-        out.results.assumptions = build_assumption_register(design, out.results, options, ro);
-        progress(args->quiet, "assumptions: " + std::to_string(out.results.assumptions->runs) + " runs, " +
-                                  reports::format_number(out.results.assumptions->seconds, 3) + " s");
+        run.assumptions = check::build_assumption_register(design, run, options, ro);
+        progress(args->quiet, "assumptions: " + std::to_string(run.assumptions->runs) + " runs, " +
+                                  reports::format_number(run.assumptions->seconds, 3) + " s");
       } else {
-        reports::AssumptionRegister reg;
-        reg.values = design::design_sources(design.text, design.source_file);
-        reg.notes.push_back("sources only: `blue check --assumptions` measures which checks depend on each assumed value");
-        out.results.assumptions = std::move(reg);
+        run.assumptions = check::sources_register(design);
       }
     }
 
     // 3) Render and write: report files first (rendered in memory, then each written
     //    atomically), then the artifacts.
     if (!args->out.empty()) {
-      std::vector<std::string> written = reports::write_report_folder(out.results, args->out);
-      for (const std::string& f : write_artifacts(out.artifacts, args->out)) written.push_back(f);
+      std::vector<std::string> written = reports::write_report_folder(run, args->out);
+      for (const std::string& f : check::write_artifacts(run, args->out)) written.push_back(f);
       progress(args->quiet, "wrote " + std::to_string(written.size()) + " files into " + args->out +
                                 " (open " + args->out + "/report.html)");
     }
     if (args->json)
-      print_json(reports::to_json(out.results));
+      print_json(reports::to_json(run));
     else
-      std::cout << reports::terminal_table(out.results);
-    cli.exit_code = is_failing(out.results.verdict()) ? 1 : 0;
+      std::cout << reports::terminal_table(run);
+    cli.exit_code = is_failing(run.verdict()) ? 1 : 0;
   });
 }
 

@@ -12,7 +12,7 @@
 #include "reports/results.hpp"
 #include "tools/cli/cli.hpp"
 #include "tools/cli/design_option.hpp"
-#include "tools/cli/pipeline.hpp"
+#include "check/pipeline.hpp"
 
 namespace blue::cli {
 namespace {
@@ -46,10 +46,9 @@ nlohmann::json results_of(const std::string& path, bool quiet) {
   }
   const design::Design design = load_design_with_overrides(path, {});
   progress(quiet, "diff: running blue check on " + path + " ...");
-  PipelineOptions options;
+  check::Options options;
   options.quiet = true;
-  PipelineOutput out = run_pipeline(design, options);
-  return reports::to_json(out.results);
+  return reports::to_json(check::run_check(design, options));
 }
 
 }  // namespace

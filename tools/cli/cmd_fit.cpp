@@ -16,7 +16,7 @@
 #include "analysis/identify/fitted_design.hpp"
 #include "core/input_error.hpp"
 #include "analysis/mass/bodies.hpp"
-#include "reports/bench_tests.hpp"
+#include "analysis/identify/bench_tests.hpp"
 #include "reports/fit_figure.hpp"
 #include "tools/cli/cli.hpp"
 #include "tools/cli/design_option.hpp"
@@ -39,7 +39,7 @@ std::string today_utc() {
 std::string g(double v, int prec = 4) { return fmt::format("{:.{}g}", v, prec); }
 
 nlohmann::json to_json(const id::BenchFit& f, const std::string& fitted_path) {
-  nlohmann::json j = reports::bench_fit_json(f);  // the same document as results.json's bench_tests
+  nlohmann::json j = identify::bench_fit_json(f);  // the same document as results.json's bench_tests
   if (!fitted_path.empty()) j["fitted_design"] = fitted_path;
   return j;
 }

@@ -1,5 +1,5 @@
 // blue size [DESIGN] [--vary SPEC]... [--objective mass|margin] [--out DIR] [--json]: searches
-// the design space (tools/cli/sizing) for the lightest design that passes every check of
+// the design space (check/sizing) for the lightest design that passes every check of
 // `blue check`, confirms the best with the full check and writes it as DIR/sized.yaml.
 #include <filesystem>
 #include <iostream>
@@ -10,8 +10,8 @@
 #include "core/input_error.hpp"
 #include "tools/cli/cli.hpp"
 #include "tools/cli/design_option.hpp"
-#include "tools/cli/sizing/search.hpp"
-#include "tools/cli/sizing/size_report.hpp"
+#include "check/sizing/search.hpp"
+#include "reports/size_report.hpp"
 
 namespace blue::cli {
 namespace {

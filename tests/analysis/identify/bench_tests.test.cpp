@@ -17,7 +17,7 @@
 #include "core/input_error.hpp"
 #include "tests/analysis/identify/synthetic_log.hpp"
 #include "reports/results.hpp"
-#include "tools/cli/pipeline.hpp"
+#include "check/pipeline.hpp"
 
 using Catch::Matchers::Contains;
 using Catch::Matchers::WithinRel;
@@ -86,9 +86,9 @@ TEST_CASE("blue check with a tests: log overlays it, fits it and re-runs the mot
   // (the design says 0.05 and 0), as fit_cli.test.cpp makes it, with the model `blue check`
   // builds (the mass stage's inertias, from a run without the log); the design file sits beside it.
   const design::Design base = design::load_embedded_design();
-  cli::PipelineOptions opt;
+  check::Options opt;
   opt.quiet = true;
-  const reports::Results plain = cli::run_pipeline(base, opt).results;
+  const check::Run plain = check::run_check(base, opt);
   REQUIRE(plain.mass);
   const auto inertials = dynamics::inertials_from(*plain.mass, *base.dynamics);
   identify::BenchLog stub;
@@ -105,7 +105,7 @@ TEST_CASE("blue check with a tests: log overlays it, fits it and re-runs the mot
   const fs::path file = dir / "robot.yaml";
   std::ofstream(file) << with_tests("  - {log: hip.csv, joint: l_hip_flexion, fit: [damping, friction], apply: true}\n");
   const design::Design d = design::load_design_file(file.string());
-  const reports::Results r = cli::run_pipeline(d, opt).results;
+  const check::Run r = check::run_check(d, opt);
 
   REQUIRE(r.bench);
   REQUIRE(r.bench->tests.size() == 1);
@@ -126,7 +126,7 @@ TEST_CASE("blue check with a tests: log overlays it, fits it and re-runs the mot
   CHECK_THAT(motor_check->notes.back(), Contains("model values from the bench fit") && Contains("robot.damping"));
   REQUIRE_FALSE(r.bench->verdict_comparison.empty());
   bool some_value_moved = false;
-  for (const reports::VerdictChange& v : r.bench->verdict_comparison) {
+  for (const identify::VerdictChange& v : r.bench->verdict_comparison) {
     const auto c = std::find_if(r.checks.begin(), r.checks.end(), [&](const Check& k) { return k.id == v.id; });
     REQUIRE(c != r.checks.end());
     CHECK(c->value == v.fitted_value);
@@ -152,8 +152,8 @@ TEST_CASE("blue check: a tests: log that is missing names the design entry and t
   const fs::path file = dir / "robot.yaml";
   std::ofstream(file) << with_tests("  - {log: nowhere.csv, joint: l_hip_flexion}\n");
   const design::Design d = design::load_design_file(file.string());
-  cli::PipelineOptions opt;
+  check::Options opt;
   opt.quiet = true;
-  CHECK_THROWS_WITH(cli::run_pipeline(d, opt), Contains("tests[0]") && Contains("nowhere.csv") && Contains("cannot open"));
+  CHECK_THROWS_WITH(check::run_check(d, opt), Contains("tests[0]") && Contains("nowhere.csv") && Contains("cannot open"));
   fs::remove_all(dir);
 }

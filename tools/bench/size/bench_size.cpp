@@ -15,7 +15,7 @@
 #include <vector>
 
 #include "analysis/design/design.hpp"
-#include "tools/cli/sizing/search.hpp"
+#include "check/sizing/search.hpp"
 
 namespace {
 

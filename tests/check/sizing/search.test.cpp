@@ -1,4 +1,4 @@
-// blue size's search (tools/cli/sizing): a hand-enumerable space, the full-check guarantee,
+// blue size's search (check/sizing): a hand-enumerable space, the full-check guarantee,
 // the sized design text and the --vary parser.
 #include <catch2/catch.hpp>
 
@@ -8,9 +8,9 @@
 #include "analysis/design/design.hpp"
 #include "analysis/dynamics/actuator.hpp"
 #include "core/input_error.hpp"
-#include "tools/cli/pipeline.hpp"
-#include "tools/cli/sizing/search.hpp"
-#include "tools/cli/sizing/size_report.hpp"
+#include "check/pipeline.hpp"
+#include "check/sizing/search.hpp"
+#include "reports/size_report.hpp"
 
 using namespace blue;
 using Catch::Matchers::Contains;
@@ -94,7 +94,7 @@ TEST_CASE("size: finds the lightest passing width and tooth pair of a hand-enume
   CHECK_THAT(text, !Contains("mass 20 g ->"));  // unchanged values keep their text and get no comment
   const design::Design sized = design::load_design_text(text, "sized.yaml");
   CHECK_THAT(sized.transmission->stages[0].belt_width, WithinRel(7.9375e-3, 1e-12));
-  CHECK(!is_failing(cli::run_pipeline(sized, {cli::TopoptMode::two_d, true}).results.verdict()));
+  CHECK(!is_failing(check::run_check(sized, {check::TopoptMode::two_d, true}).verdict()));
 }
 
 TEST_CASE("size: every candidate the search reports as passing passes the full check", "[tools][sizing][regression]") {
@@ -103,7 +103,7 @@ TEST_CASE("size: every candidate the search reports as passing passes the full c
   REQUIRE(!r.top.empty());
   for (const sizing::Candidate& c : r.top) {
     const design::Design cd = design::load_design_text(sizing::sized_design_text(d, r, c), "candidate.yaml");
-    const reports::Results full = cli::run_pipeline(cd, {cli::TopoptMode::two_d, true}).results;
+    const check::Run full = check::run_check(cd, {check::TopoptMode::two_d, true});
     INFO(r.describe(c));
     CHECK(!is_failing(full.verdict()));
   }
@@ -217,9 +217,9 @@ TEST_CASE("size: the mini-biped example fails as written and its sized design pa
   CHECK(r.describe(best.full) == "motor=pololu_37d_12v_70");
   const std::string text = sizing::sized_design_text(d, r, best.full);
   CHECK_THAT(text, Contains("sized: model pololu_37d_12v_50 -> pololu_37d_12v_70"));
-  cli::PipelineOptions po;
+  check::Options po;
   po.quiet = true;
-  const reports::Results again = cli::run_pipeline(design::load_design_text(text, "sized.yaml"), po).results;
+  const check::Run again = check::run_check(design::load_design_text(text, "sized.yaml"), po);
   CHECK_FALSE(is_failing(again.verdict()));
 }
 

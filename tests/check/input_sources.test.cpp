@@ -1,9 +1,9 @@
-// Where a check card's numbers come from (reports/input_sources.hpp): each input and limit
+// Where a check card's numbers come from (check/input_sources.hpp): each input and limit
 // traced to the design line that states it, a --set override, a library entry, or "computed".
 #include <catch2/catch.hpp>
 
 #include "analysis/design/design.hpp"
-#include "reports/input_sources.hpp"
+#include "check/input_sources.hpp"
 
 using namespace blue;
 
@@ -40,7 +40,7 @@ Check card(const std::string& id, std::vector<Quantity> inputs, double limit, co
 TEST_CASE("trace_sources: an input equal to a design value gets that line and its comment's kind",
           "[reports][sources]") {
   std::vector<Check> checks{card("requirement.power", {{"P", 8, "W"}, {"tau_req", 2000, "N*mm"}}, 2, "N*m")};
-  reports::trace_sources(checks, kDesign, "trace.yaml", {});
+  check::trace_sources(checks, kDesign, "trace.yaml", {});
   REQUIRE(checks[0].input_sources.size() == 2);
   CHECK(checks[0].input_sources[0].kind == "assumed");
   CHECK(checks[0].input_sources[0].path == "transmission.input_power");
@@ -55,7 +55,7 @@ TEST_CASE("trace_sources: an input equal to a design value gets that line and it
 TEST_CASE("trace_sources: equal values in two list elements go to the element the check names",
           "[reports][sources]") {
   std::vector<Check> checks{card("belt.stage2.tension", {{"width", 6.35, "mm"}, {"k", 0.6, ""}}, 100, "N")};
-  reports::trace_sources(checks, kDesign, "trace.yaml", {});
+  check::trace_sources(checks, kDesign, "trace.yaml", {});
   CHECK(checks[0].input_sources[0].path == "transmission.stages[1].belt_width");
   CHECK(checks[0].input_sources[0].kind == "datasheet");
   CHECK(checks[0].input_sources[0].others == 0);
@@ -65,10 +65,10 @@ TEST_CASE("trace_sources: equal values in two list elements go to the element th
 
 TEST_CASE("trace_sources: an ambiguous trace counts the equally good values", "[reports][sources]") {
   std::vector<Check> checks{card("shaft.safety_factor", {{"d", 6, "mm"}}, 2, "")};
-  reports::trace_sources(checks, kDesign, "trace.yaml", {});
+  check::trace_sources(checks, kDesign, "trace.yaml", {});
   CHECK(checks[0].input_sources[0].path == "transmission.shaft.sections[0].diameter");
   CHECK(checks[0].input_sources[0].others == 1);
-  CHECK(reports::source_text(checks[0].input_sources[0]) ==
+  CHECK(check::source_text(checks[0].input_sources[0]) ==
         "paper, transmission.shaft.sections[0].diameter (line 17) or 1 other equal value");
 }
 
@@ -76,14 +76,14 @@ TEST_CASE("trace_sources: zero, unmatched and unnamed bare numbers are computed"
   // 0.6 is stated, but a bare number traces only through a path that names the check or input;
   // the review field revision "2" is text, never an input.
   std::vector<Check> checks{card("femur.bending", {{"M", 0, "N*m"}, {"sigma", 12.5, "MPa"}, {"ratio", 0.6, ""}, {"n", 2, ""}}, 3, "")};
-  reports::trace_sources(checks, kDesign, "trace.yaml", {});
+  check::trace_sources(checks, kDesign, "trace.yaml", {});
   for (const SourceRef& s : checks[0].input_sources) CHECK(s.kind == "computed");
   CHECK(checks[0].limit_source->kind == "computed");
 }
 
 TEST_CASE("trace_sources: a --set override is named as the source", "[reports][sources]") {
   std::vector<Check> checks{card("requirement.power", {{"P", 12, "W"}}, 2, "N*m")};
-  reports::trace_sources(checks, kDesign, "trace.yaml", {{"transmission.input_power", "12 W"}});
+  check::trace_sources(checks, kDesign, "trace.yaml", {{"transmission.input_power", "12 W"}});
   CHECK(checks[0].input_sources[0].kind == "set");
   CHECK(checks[0].input_sources[0].path == "transmission.input_power");
 }
@@ -95,7 +95,7 @@ TEST_CASE("trace_sources: on the BLUE design the internal shaft's Se is the assu
   // for printed PLA); silver steel Sut 700 MPa (analysis/materials, supplier data).
   std::vector<Check> checks{card("internal_shaft.safety_factor", {{"Se", 64.93, "MPa"}}, 2, ""),
                             card("transmission_shaft.safety_factor", {{"Sut", 700, "MPa"}}, 2, "")};
-  reports::trace_sources(checks, design::embedded_design_text(), "<embedded BLUE design>", {});
+  check::trace_sources(checks, design::embedded_design_text(), "<embedded BLUE design>", {});
   CHECK(checks[0].input_sources[0].path == "transmission.internal_shaft.endurance_limit");
   CHECK(checks[0].input_sources[0].kind == "assumed");
   CHECK(checks[1].input_sources[0].kind == "library");
@@ -108,7 +108,7 @@ TEST_CASE("trace_sources: an input whose check names its design path takes that 
   std::vector<Check> checks{card("femur.bending", {{"k", 0.6, ""}, {"x", 1.5, ""}}, 3, "")};
   checks[0].input_sources = {{"", "transmission.stages[0].installation_factor", 0, "", 0},
                              {"", "transmission.no_such_value", 0, "", 0}};
-  reports::trace_sources(checks, kDesign, "trace.yaml", {});
+  check::trace_sources(checks, kDesign, "trace.yaml", {});
   CHECK(checks[0].input_sources[0].kind == "assumed");
   CHECK(checks[0].input_sources[0].line == 11);
   CHECK(checks[0].input_sources[1].kind == "computed");  // a path the file does not state

@@ -1,4 +1,4 @@
-// The assumption register of `blue check --assumptions` (tools/cli/assumptions.hpp): every
+// The assumption register of `blue check --assumptions` (check/assumptions.hpp): every
 // assumed number moved by a step and the checks run again; the elasticities it reports are
 // checked against the closed forms of the femur equation (paper, "Femur": the allowable force
 // F = (S/fs - N/A) Z / (Kf L), so its utilisation u = F_design / F is proportional to the lever
@@ -11,14 +11,14 @@
 #include "analysis/design/design.hpp"
 #include "reports/render.hpp"
 #include "reports/views.hpp"
-#include "tools/cli/assumptions.hpp"
-#include "tools/cli/pipeline.hpp"
+#include "check/assumptions.hpp"
+#include "check/pipeline.hpp"
 
 using Catch::Matchers::Contains;
 using namespace blue;
 
 namespace {
-const reports::CheckResponse* response(const reports::AssumptionRegister& r, const std::string& path,
+const check::CheckResponse* response(const check::AssumptionRegister& r, const std::string& path,
                                        const std::string& check) {
   for (const auto& a : r.assumptions)
     if (a.source.path == path)
@@ -31,13 +31,13 @@ const reports::CheckResponse* response(const reports::AssumptionRegister& r, con
 TEST_CASE("assumption register: the femur's fibre distance and length move its allowable force as the equation says",
           "[tools][assumptions]") {
   const design::Design d = design::load_embedded_design();
-  cli::PipelineOptions po;
+  check::Options po;
   po.quiet = true;
-  const reports::Results base = cli::run_pipeline(d, po).results;
-  cli::RegisterOptions ro;
+  const check::Run base = check::run_check(d, po);
+  check::RegisterOptions ro;
   ro.quiet = true;
   ro.only_under = {"printed_parts.femur.fibre_distance", "robot.dimensions.femur"};
-  const reports::AssumptionRegister reg = cli::build_assumption_register(d, base, po, ro);
+  const check::AssumptionRegister reg = check::build_assumption_register(d, base, po, ro);
   REQUIRE(reg.assumptions.size() == 2);
   CHECK(reg.runs == 2);
 
@@ -58,7 +58,7 @@ TEST_CASE("assumption register: the femur's fibre distance and length move its a
   CHECK(l->elasticity == Approx(20.0 / 19.0).epsilon(1e-9));
 
   // In the report: the register, and the dependence on each card it moves.
-  reports::Results with = base;
+  check::Run with = base;
   with.assumptions = reg;
   const std::string html = reports::html_report(with, reports::figures(with), reports::tables(with));
   CHECK_THAT(html, Contains("Assumption register") && Contains("<code>printed_parts.femur.fibre_distance</code>"));

@@ -1,0 +1,73 @@
+// The JSON of one Check: see check_json.hpp.
+#include "core/check_json.hpp"
+
+#include <cmath>
+
+#include "core/input_error.hpp"
+
+namespace blue {
+
+nlohmann::json to_json(const Check& c) {
+  using nlohmann::json;
+  json j;
+  j["id"] = c.id;
+  j["title"] = c.title;
+  j["basis"] = c.basis;
+  j["equation"] = c.equation;
+  json inputs = json::array();
+  auto source_json = [](const SourceRef& s) {
+    nlohmann::json o{{"kind", s.kind}};
+    if (!s.path.empty()) o["path"] = s.path;
+    if (s.line > 0) o["line"] = s.line;
+    if (s.others > 0) o["others"] = s.others;
+    return o;
+  };
+  for (std::size_t i = 0; i < c.inputs.size(); ++i) {
+    const Quantity& q = c.inputs[i];
+    json in{{"name", q.name}, {"value", ensure_finite(q.value, "results.json", c.id + ".inputs." + q.name)}, {"unit", q.unit}};
+    if (i < c.input_sources.size()) in["source"] = source_json(c.input_sources[i]);
+    inputs.push_back(std::move(in));
+  }
+  j["inputs"] = inputs;
+  j["value"] = ensure_finite(c.value, "results.json", c.id + ".value");
+  j["unit"] = c.unit;
+  j["limit"] = ensure_finite(c.limit, "results.json", c.id + ".limit");
+  if (c.limit_source) j["limit_source"] = source_json(*c.limit_source);
+  j["sense"] = c.sense == Sense::at_most ? "at_most" : "at_least";
+  // An infinite margin (a demand of zero) is "unloaded": JSON has no infinity.
+  if (std::isinf(c.margin) && c.margin > 0) {
+    j["margin"] = nullptr;
+    j["unloaded"] = true;
+  } else {
+    j["margin"] = ensure_finite(c.margin, "results.json", c.id + ".margin");
+  }
+  j["verdict"] = to_string(c.verdict);
+  // Utilisation (value/limit at_most, limit/value at_least); null when infinite (a zero value
+  // against an at-least limit).
+  const double u = utilisation(c);
+  j["utilisation"] = std::isfinite(u) ? nlohmann::json(u) : nlohmann::json(nullptr);
+  j["below_noise_floor"] = below_noise_floor(c);
+  j["subsystem"] = check_subsystem(c.id);
+  j["cause_id"] = c.cause_id.empty() ? c.id : c.cause_id;
+  if (!c.cause.empty()) j["cause"] = c.cause;
+  if (!c.action.empty()) j["action"] = c.action;
+  if (!c.load_case.empty()) j["load_case"] = c.load_case;
+  if (c.torque) j["torque_Nm"] = ensure_finite(*c.torque, "results.json", c.id + ".torque_Nm");
+  if (c.paper_value) {
+    j["paper_value"] = ensure_finite(*c.paper_value, "results.json", c.id + ".paper_value");
+    const auto d = c.paper_difference();
+    if (d && std::isfinite(*d))
+      j["paper_difference"] = *d;
+    else
+      j["paper_difference"] = nullptr;
+    j["disagrees_with_paper"] = c.disagrees_with_paper();
+  } else {
+    j["paper_value"] = nullptr;
+    j["paper_difference"] = nullptr;
+    j["disagrees_with_paper"] = false;
+  }
+  j["notes"] = c.notes;
+  return j;
+}
+
+}  // namespace blue
