@@ -7,6 +7,7 @@
 
 #include "analysis/design/design.hpp"
 #include "analysis/design/design_node.hpp"
+#include "core/check_json.hpp"
 #include "core/input_error.hpp"
 #include "meshes/io/read_mesh.hpp"
 #include "meshes/primitives/primitives.hpp"
@@ -435,13 +436,7 @@ nlohmann::json to_json(const MassResult& res) {
     j["bodies"].push_back(jb);
   }
   j["checks"] = nlohmann::json::array();
-  for (const auto& c : res.checks) {
-    nlohmann::json jc{{"id", c.id},         {"title", c.title},   {"basis", c.basis},   {"equation", c.equation},
-                      {"value", c.value},   {"limit", c.limit},   {"unit", c.unit},     {"margin", c.margin},
-                      {"verdict", to_string(c.verdict)}};
-    if (!std::isfinite(c.margin)) jc["margin"] = nullptr;
-    j["checks"].push_back(jc);
-  }
+  for (const auto& c : res.checks) j["checks"].push_back(blue::to_json(c));  // the one Check writer
   j["warnings"] = res.warnings;
   j["notes"] = res.notes;
   return j;

@@ -8,6 +8,7 @@
 #include "analysis/belt/belt_checks.hpp"
 #include "analysis/belt/belt_solve.hpp"
 #include "analysis/belt/timing_belt.hpp"
+#include "core/check_json.hpp"
 #include "core/input_error.hpp"
 #include "tools/cli/cli.hpp"
 #include "tools/cli/quantity_option.hpp"
@@ -261,12 +262,7 @@ void register_table(CLI::App& parent, Cli& cli) {
     if (*json) {
       nlohmann::json j = belt::to_json(r)["belt"];
       nlohmann::json checks = nlohmann::json::array();
-      for (const auto& c : r.checks)
-        checks.push_back({{"id", c.id}, {"value", c.value}, {"unit", c.unit}, {"limit", c.limit},
-                          {"margin", std::isfinite(c.margin) ? nlohmann::json(c.margin) : nlohmann::json("unloaded")},
-                          {"verdict", to_string(c.verdict)},
-                          {"paper_value", c.paper_value ? nlohmann::json(*c.paper_value) : nlohmann::json()},
-                          {"notes", c.notes}});
+      for (const auto& c : r.checks) checks.push_back(blue::to_json(c));  // the one Check writer (core/check_json)
       print_json({{"belt", j}, {"checks", checks}});
     } else {
       for (const auto& st : r.stages)

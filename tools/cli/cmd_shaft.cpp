@@ -7,6 +7,7 @@
 #include <memory>
 
 #include "analysis/belt/belt_checks.hpp"
+#include "core/check_json.hpp"
 #include "core/input_error.hpp"
 #include "analysis/shaft/fatigue.hpp"
 #include "analysis/shaft/marin.hpp"
@@ -236,11 +237,7 @@ void register_shaft_check(CLI::App& parent, Cli& cli) {
     if (*json) {
       nlohmann::json out = belt::to_json(r)["shafts"];
       nlohmann::json cj = nlohmann::json::array();
-      for (const auto& c : checks)
-        cj.push_back({{"id", c.id}, {"value", c.value}, {"unit", c.unit}, {"limit", c.limit},
-                      {"margin", finite_or_text(c.margin)}, {"verdict", to_string(c.verdict)},
-                      {"paper_value", c.paper_value ? nlohmann::json(*c.paper_value) : nlohmann::json()},
-                      {"notes", c.notes}});
+      for (const auto& c : checks) cj.push_back(blue::to_json(c));  // the one Check writer (core/check_json)
       print_json({{"shafts", out}, {"checks", cj}});
     } else {
       for (const auto* s : {&r.transmission_shaft, &r.internal_shaft}) {

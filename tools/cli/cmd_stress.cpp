@@ -7,6 +7,7 @@
 #include <memory>
 
 #include "analysis/belt/belt_checks.hpp"
+#include "core/check_json.hpp"
 #include "core/input_error.hpp"
 #include "analysis/stress/printed_part.hpp"
 #include "analysis/stress/printed_parts.hpp"
@@ -28,13 +29,11 @@ void run_design(const std::string& path, bool json, Cli& cli) {
   }
   if (json) {
     nlohmann::json cj = nlohmann::json::array();
-    for (const auto& c : r.checks)
-      cj.push_back({{"id", c.id}, {"value", c.value}, {"unit", c.unit}, {"limit", c.limit},
-                    {"margin", std::isfinite(c.margin) ? nlohmann::json(c.margin) : nlohmann::json("unloaded")},
-                    {"verdict", to_string(c.verdict)},
-                    {"paper_value", c.paper_value ? nlohmann::json(*c.paper_value) : nlohmann::json()},
-                    {"paper_differs", c.disagrees_with_paper()},
-                    {"notes", c.notes}});
+    for (const auto& c : r.checks) {
+      nlohmann::json j = blue::to_json(c);  // the one Check writer (core/check_json)
+      j["paper_differs"] = c.disagrees_with_paper();
+      cj.push_back(std::move(j));
+    }
     print_json({{"printed_parts", stress::to_json(r)}, {"checks", cj}});
   } else {
     for (std::size_t i = 0; i < r.parts.size(); ++i) {
