@@ -6,6 +6,8 @@ file(GLOB BLUE_CHECK_STAGES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/stages
 add_library(blue_check
   run.cpp
   pipeline.cpp
+  stage_cache.cpp
+  simp_store.cpp
   input_sources.cpp
   assumption_register.cpp
   assumptions.cpp

@@ -8,6 +8,7 @@
 
 #include <fmt/format.h>
 
+#include "check/stage_cache.hpp"
 #include "core/input_error.hpp"
 
 namespace blue::check {
@@ -23,17 +24,6 @@ bool literal(const std::string& text, double& number, std::string& rest, bool& i
   rest = m[2].str() + m[3].str();
   integer = m[3].str().empty() && m[1].str().find_first_of(".eE") == std::string::npos;
   return true;
-}
-
-bool starts_with_any(const std::string& path, std::initializer_list<const char*> prefixes) {
-  for (const char* p : prefixes)
-    if (path.rfind(p, 0) == 0) return true;
-  return false;
-}
-// Inputs of the shin optimization (and so of its mesh), and of the mass properties.
-bool reruns_topopt(const std::string& path) { return starts_with_any(path, {"shin.", "materials.", "robot.dimensions."}); }
-bool reruns_mass(const std::string& path) {
-  return reruns_topopt(path) || starts_with_any(path, {"bodies.", "robot.joints", "robot.base_frame", "robot.tool"});
 }
 
 // Perturbable: an assumed literal number, not zero, not a published comparison value.
@@ -70,6 +60,11 @@ AssumptionRegister build_assumption_register(const design::Design& design, const
   }
   Options quiet = pipeline;
   quiet.quiet = true;
+  // The perturbed runs share one stage cache (the caller's, or one for this study): a stage
+  // whose declared inputs the moved value does not reach is not run again.
+  StageCache own;
+  if (!quiet.cache) quiet.cache = &own;
+  const std::size_t hits0 = quiet.cache->hits(), misses0 = quiet.cache->misses();
   std::size_t done = 0;
   for (const design::ValueSource* v : todo) {
     ++done;
@@ -100,10 +95,7 @@ AssumptionRegister build_assumption_register(const design::Design& design, const
       o.push_back({v->path, text});
       try {
         const design::Design d = design::load_design_text(design.text, design.source_file, o);
-        Options po = quiet;
-        if (!reruns_topopt(v->path)) po.reuse = &base;
-        po.reuse_mass = !reruns_mass(v->path);
-        moved = run_check(d, po);
+        moved = run_check(d, quiet);
         ++reg.runs;
         a.perturbed_value = text;
         a.relative_change = (y - x) / x;
@@ -146,9 +138,11 @@ AssumptionRegister build_assumption_register(const design::Design& design, const
   reg.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   reg.notes.push_back(fmt::format(
       "each assumed literal number moved by {:+.0f} % (-{:.0f} % where the design refuses the increase; integers by "
-      "at least 1) and every check run again: {} runs in {:.1f} s; the shin optimization was reused except for shin, "
-      "material and dimension values, the mass properties except for those and body and joint values",
-      100 * options.step, 100 * options.step, reg.runs, reg.seconds));
+      "at least 1) and every check run again: {} runs in {:.1f} s; a stage whose inputs (its design sections and "
+      "the stages it reads) the moved value does not reach was not run again but taken from the stage cache "
+      "({} of {} stage runs)",
+      100 * options.step, 100 * options.step, reg.runs, reg.seconds, quiet.cache->hits() - hits0,
+      quiet.cache->hits() - hits0 + quiet.cache->misses() - misses0));
   reg.notes.push_back("influence = largest |elasticity| of a check's utilisation, (du/u)/(dv/v); values written as "
                       "expressions of other values (e.g. `femur - 10 mm`) are not inputs of their own and are not moved");
   return reg;

@@ -1,8 +1,8 @@
 #pragma once
 /// `blue check --assumptions`: the assumption register of a design (check/assumption_register.hpp),
 /// by running the check pipeline once per assumed number with that number moved by a step.
-/// The shin optimization is reused from the base run unless the moved value is a shin,
-/// material or dimension input (then the whole pipeline runs again).
+/// The runs share a stage cache (check/stage_cache.hpp): a stage whose declared inputs the
+/// moved value does not reach (the shin optimization for a belt value) is not run again.
 #include "analysis/design/design.hpp"
 #include "check/assumption_register.hpp"
 #include "check/pipeline.hpp"

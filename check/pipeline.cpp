@@ -7,8 +7,12 @@
 #include <chrono>
 #include <cstdio>
 #include <filesystem>
+#include <map>
+
+#include <yaml-cpp/yaml.h>
 
 #include "check/input_sources.hpp"
+#include "check/stage_cache.hpp"
 #include "check/stages/stage.hpp"
 #include "core/atomic_file.hpp"
 #include "core/input_error.hpp"
@@ -23,6 +27,12 @@ void Context::report(const std::string& stage, const std::string& text) const {
   e.stage = stage;
   e.text = text;
   progress(e);
+}
+
+std::string Context::hash_of(const std::string& stage) const {
+  if (!hashes) return "";
+  const auto it = hashes->find(stage);
+  return it == hashes->end() ? "" : it->second;
 }
 
 void skip(StageRecord& rec, const std::string& why) {
@@ -52,6 +62,107 @@ const Stage* const kStages[] = {
     &kTopoptStage, &kShinMeshStage, &kMassStage, &kBenchStage,
     &kDynamicsStage, &kTransmissionStage, &kShinStage, &kUrdfStage,
 };
+
+// A YAML subtree as text with the line of every node: what a stage reads of its section, after
+// overrides (expressions are resolved by the sections' parsers from robot.dimensions, which
+// every stage's hash includes), and where it stands (the lines its notes may name).
+void yaml_text(const YAML::Node& n, std::string& out) {
+  if (!n.IsDefined()) {
+    out += "~absent";
+    return;
+  }
+  out += "@" + std::to_string(n.Mark().line) + ":";
+  switch (n.Type()) {
+    case YAML::NodeType::Scalar:
+      out += "s" + std::to_string(n.Scalar().size()) + ":" + n.Scalar();
+      break;
+    case YAML::NodeType::Sequence:
+      out += "[";
+      for (const YAML::Node& e : n) {
+        yaml_text(e, out);
+        out += ",";
+      }
+      out += "]";
+      break;
+    case YAML::NodeType::Map:
+      out += "{";
+      for (const auto& kv : n) {
+        yaml_text(kv.first, out);
+        out += "=";
+        yaml_text(kv.second, out);
+        out += ",";
+      }
+      out += "}";
+      break;
+    default:
+      out += "~null";
+  }
+}
+
+// The text of one declared input of a stage (Stage::reads).
+std::string input_text(const design::Design& d, const Options& options, const std::string& what) {
+  if (what == "options.topopt") return options.topopt == TopoptMode::three_d ? "3d" : "2d";
+  // The design file's name: mesh and log paths are relative to its folder, and the `where` of a
+  // part, a bench test or a custom motor (file:line) is part of a stage's output.
+  if (what == "file") return d.source_file;
+  std::string out;
+  if (!d.root) return "~no root";
+  YAML::Node cur;
+  cur.reset(d.root->yaml());
+  std::size_t start = 0;
+  while (start <= what.size()) {
+    const std::size_t dot = what.find('.', start);
+    const std::string seg = what.substr(start, dot == std::string::npos ? std::string::npos : dot - start);
+    const YAML::Node& c = cur;
+    if (!c.IsMap()) return "~absent";
+    const YAML::Node next = c[seg];
+    if (!next.IsDefined()) return "~absent";
+    cur.reset(next);
+    if (dot == std::string::npos) break;
+    start = dot + 1;
+  }
+  yaml_text(cur, out);
+  return out;
+}
+
+// The hash of a stage's declared inputs: the tool's version and revision, the stage, each
+// declared Design section's text, robot.dimensions, the upstream stages' hashes, and what an
+// Options::reuse put in place of running it.
+std::string stage_hash(const Stage& st, const design::Design& d, const Options& options,
+                       const std::map<std::string, std::string>& hashes, const std::string& reuse) {
+  std::string text = std::string("blue ") + tool_version() + " " + build_revision() + "\nstage " + st.key + "\n";
+  std::vector<std::string> reads = st.reads;
+  reads.push_back("robot.dimensions");
+  for (const std::string& r : reads) text += "read " + r + " = " + input_text(d, options, r) + "\n";
+  for (const std::string& a : st.after) {
+    const auto it = hashes.find(a);
+    text += "after " + a + " = " + (it == hashes.end() ? std::string("~none") : it->second) + "\n";
+  }
+  text += "reuse " + reuse + "\n";
+  return design::sha256_hex(text);
+}
+
+// What Options::reuse puts in place of running `stage` ("" when it runs): the reused run's hash.
+std::string reuse_of(const Options& o, const std::string& stage) {
+  if (!o.reuse) return "";
+  const StageRecord* r = o.reuse->stage(stage);
+  const std::string from = r ? r->input_hash : std::string("~unknown");
+  if ((stage == "topopt" && o.reuse->topopt) || (stage == "shin_mesh" && o.reuse->shin_mesh) ||
+      (stage == "mass" && o.reuse_mass && o.reuse->mass))
+    return "reused " + from;
+  return "";
+}
+
+// The outputs a stage put into the run, from `first_check` and `first_note` on.
+std::shared_ptr<const StageOutput> output_of(const Stage& st, const Run& r, const StageRecord& rec,
+                                             std::size_t first_check, std::size_t first_note) {
+  auto o = std::make_shared<StageOutput>();
+  o->record = rec;
+  o->checks.assign(r.checks.begin() + static_cast<std::ptrdiff_t>(first_check), r.checks.end());
+  o->notes.assign(r.notes.begin() + static_cast<std::ptrdiff_t>(first_note), r.notes.end());
+  st.writes(r, o->fields);
+  return o;
+}
 
 std::string seconds_text(double s) {
   char buf[32];
@@ -83,7 +194,9 @@ Run run_check(const design::Design& design, const Options& options, const Progre
 
   check_input_files(design);
 
+  std::map<std::string, std::string> hashes;  // stage key -> hash of its declared inputs
   Context ctx{design, options, r, progress};
+  ctx.hashes = &hashes;
   const std::size_t n = sizeof kStages / sizeof kStages[0];
   auto send = [&](ProgressEvent::Kind kind, std::size_t i, double seconds, std::string text) {
     if (options.quiet || !progress) return;
@@ -105,11 +218,24 @@ Run run_check(const design::Design& design, const Options& options, const Progre
     const std::string tag = "[" + std::to_string(i + 1) + "/" + std::to_string(n) + "] " + st.key;
     send(ProgressEvent::Kind::stage_started, i, 0, tag + ": " + st.title + " ...");
     const auto t0 = std::chrono::steady_clock::now();
-    st.run(ctx, rec);
+    rec.input_hash = stage_hash(st, design, options, hashes, reuse_of(options, st.key));
+    hashes[st.key] = rec.input_hash;
+    const std::shared_ptr<const StageOutput> hit = options.cache ? options.cache->find(st.key, rec.input_hash) : nullptr;
+    if (hit) {  // the same inputs: the same outputs, without running it
+      rec = hit->record;
+      rec.reused = true;
+      for (const Check& c : hit->checks) r.checks.push_back(c);
+      for (const Note& n : hit->notes) r.notes.push_back(n);
+      st.writes(hit->fields, r);
+    } else {
+      const std::size_t first_check = r.checks.size(), first_note = r.notes.size();
+      st.run(ctx, rec);
+      if (options.cache) options.cache->store(st.key, rec.input_hash, output_of(st, r, rec, first_check, first_note));
+    }
     rec.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     send(ProgressEvent::Kind::stage_finished, i, rec.seconds,
          tag + ": " + to_string(rec.status) + (rec.detail.empty() ? "" : " (" + rec.detail + ")") + ", " +
-             seconds_text(rec.seconds));
+             seconds_text(rec.seconds) + (rec.reused ? " (inputs unchanged: cached result)" : ""));
     r.stages.push_back(std::move(rec));
   }
   trace_sources(r);  // every card's inputs and limit, traced to the design line that states it

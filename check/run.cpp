@@ -10,6 +10,7 @@
 #include <set>
 #include <thread>
 
+#include "check/stage_cache.hpp"
 #include "core/format.hpp"
 #include "core/input_error.hpp"
 
@@ -22,6 +23,7 @@
 namespace blue::check {
 
 const char* tool_version() { return BLUE_VERSION; }
+const char* build_revision() { return std::string(BLUE_GIT_REVISION).empty() ? "unknown" : BLUE_GIT_REVISION; }
 
 Provenance current_provenance() {
   Provenance p;

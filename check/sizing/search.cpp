@@ -19,6 +19,7 @@
 #include "analysis/loads/actuator_loads.hpp"
 #include "core/format.hpp"
 #include "check/pipeline.hpp"
+#include "check/stage_cache.hpp"
 
 namespace blue::sizing {
 namespace {
@@ -258,12 +259,16 @@ SearchResult run_search(const design::Design& design, const Space& space, const 
       }
     }
 
+  // Every run of the search shares one stage cache: a stage whose declared inputs a candidate
+  // does not change (the mass properties for a motor, the urdf for a belt width) is not run again.
+  check::StageCache cache;
   // 1) Baseline: the full check of the design as given (its shin optimization is reused).
   auto t0 = Clock::now();
   say("blue size: full check of the design as given (shin optimization included) ...");
   {
     check::Options po;
     po.quiet = true;
+    po.cache = &cache;
     r.baseline = check::run_check(design, po);
   }
   r.baseline_summary = summarise(r.baseline.checks, r.baseline);
@@ -356,6 +361,7 @@ SearchResult run_search(const design::Design& design, const Space& space, const 
         const design::Design d = load_candidate(design, ov);
         check::Options po;
         po.quiet = true;
+        po.cache = &cache;
         po.reuse = &r.baseline;
         po.reuse_mass = reuse_mass;
         outer = check::run_check(d, po);
@@ -484,6 +490,7 @@ SearchResult run_search(const design::Design& design, const Space& space, const 
           const design::Design d = load_candidate(design, r.overrides(probe));
           check::Options po;
           po.quiet = true;
+          po.cache = &cache;
           po.reuse = &r.baseline;
           po.reuse_mass = true;  // a joint's motor does not change the bodies
           const check::Run res = check::run_check(d, po);
@@ -539,6 +546,7 @@ SearchResult run_search(const design::Design& design, const Space& space, const 
       const design::Design d = design::load_design_text(text, "sized.yaml");
       check::Options po;
       po.quiet = true;
+      po.cache = &cache;
       const check::Run full = check::run_check(d, po);
       cf.full = summarise(full.checks, full);
       cf.full.choice = c.choice;

@@ -51,7 +51,7 @@ void stage_bench(Context& ctx, StageRecord& rec) {
 
 const Stage kBenchStage{"bench", "Bench tests: logs overlaid on the simulated bench test, parameters fitted",
                         /*reads=*/{"tests", "robot", "motor", "driver", "control", "environment", "transmission.stages",
-                                   "file.folder"},
+                                   "file"},
                         /*after=*/{"mass"}, stage_bench,
                         /*writes=*/[](const Run& from, Run& to) { to.bench = from.bench; }};
 

@@ -3,7 +3,8 @@
 // gives the motor verdict. After a bench fit with `apply: true` the verdict runs on the fitted
 // actuator values (applied to the typed spec), and on the design's, for the bench section.
 //   reads  robot, motor, driver, control, trajectories, environment, requirements,
-//          transmission.stages (the belt reduction); the mass and bench stages' results
+//          transmission.stages (the belt reduction), the file's name (a custom motor's source
+//          names its line); the mass and bench stages' results
 //   writes Run::robot, Run::motors; the bench section's verdict comparison
 #include <algorithm>
 
@@ -77,12 +78,17 @@ void stage_dynamics(Context& ctx, StageRecord& rec) {
 
 const Stage kDynamicsStage{
     "dynamics", "Dynamics, simulations and motor verdict",
-    /*reads=*/{"robot", "motor", "driver", "control", "trajectories", "environment", "requirements", "transmission.stages"},
+    /*reads=*/{"robot", "motor", "driver", "control", "trajectories", "environment", "requirements", "transmission.stages",
+                "file"},
     /*after=*/{"mass", "bench"}, stage_dynamics,
     /*writes=*/[](const Run& from, Run& to) {
       to.robot = from.robot;
       to.motors = from.motors;
-      if (from.bench && to.bench) to.bench->verdict_comparison = from.bench->verdict_comparison;
+      // The bench section's comparison of the verdicts (the bench stage's own fields stay its).
+      if (from.bench) {
+        if (!to.bench) to.bench.emplace();
+        to.bench->verdict_comparison = from.bench->verdict_comparison;
+      }
     }};
 
 }  // namespace blue::check

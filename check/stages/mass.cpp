@@ -31,7 +31,7 @@ void stage_mass(Context& ctx, StageRecord& rec) {
 }  // namespace
 
 const Stage kMassStage{"mass", "Mass properties of every body",
-                       /*reads=*/{"bodies", "environment", "robot", "file.folder"}, /*after=*/{"shin_mesh"}, stage_mass,
+                       /*reads=*/{"bodies", "environment", "robot", "file"}, /*after=*/{"shin_mesh"}, stage_mass,
                        /*writes=*/[](const Run& from, Run& to) { to.mass = from.mass; }};
 
 }  // namespace blue::check

@@ -39,9 +39,18 @@ void stage_shin(Context& ctx, StageRecord& rec) {
   const topopt::Problem problem = analysis::shin_problem(spec, three_d);
   if (problem.grid.element_count() != t.grid.element_count())
     throw ComputationError("shin stress: the check grid differs from the optimized one");
-  // The design's cases, analysed beside the mass and dynamics stages (or here, if not started).
-  ShinDesignStress ds = ctx.shin_design.valid() ? ctx.shin_design.get()
-                                                : analyse_shin_design_cases(*ctx.design.shin, t.options, t.xPhys, three_d);
+  // The design's cases, analysed beside the mass and dynamics stages (or here, if not started);
+  // they depend on the topopt stage's inputs only, so the cache keeps them under its hash.
+  const std::string memo_key = "shin design cases " + ctx.hash_of("topopt");
+  std::shared_ptr<const ShinDesignStress> memo =
+      ctx.options.cache ? std::static_pointer_cast<const ShinDesignStress>(ctx.options.cache->find_memo(memo_key)) : nullptr;
+  if (ctx.shin_design.valid()) {
+    ShinDesignStress fresh = ctx.shin_design.get();  // taken even when the memo answers: the task ends here
+    if (!memo) memo = std::make_shared<const ShinDesignStress>(std::move(fresh));
+  }
+  if (!memo) memo = std::make_shared<const ShinDesignStress>(analyse_shin_design_cases(*ctx.design.shin, t.options, t.xPhys, three_d));
+  if (ctx.options.cache) ctx.options.cache->store_memo(memo_key, memo);
+  ShinDesignStress ds = *memo;
   for (std::size_t l = 0; l < ds.cases; ++l)
     if (l >= problem.load_cases.size() || problem.load_cases[l].name != ds.names[l])
       throw ComputationError("shin stress: the design's load cases are not the first cases of the check");

@@ -6,6 +6,7 @@
 /// stage can stand in for running it (check/stage_cache.hpp): so a stage reads nothing it
 /// does not declare. Internal to check/: a library user sees only the Run.
 #include <future>
+#include <map>
 #include <string>
 #include <vector>
 
@@ -14,6 +15,7 @@
 #include "analysis/design/design.hpp"
 #include "check/pipeline.hpp"
 #include "check/run.hpp"
+#include "check/stage_cache.hpp"
 #include "topopt/fe/stress.hpp"
 
 namespace blue::check {
@@ -41,6 +43,10 @@ struct Context {
   Run& run;
   const Progress& progress;
   std::future<ShinDesignStress> shin_design{};
+  /// The hash of each stage's declared inputs so far (stage key -> hex), for the cache.
+  const std::map<std::string, std::string>* hashes = nullptr;
+  /// The hash of `stage`'s inputs in this run ("" when it has not run).
+  std::string hash_of(const std::string& stage) const;
   Run& results() { return run; }
   void note(const std::string& stage, const std::string& text) { run.notes.push_back({stage, text}); }
   /// An `iteration` progress line of the running stage (nothing when quiet).

@@ -4,6 +4,7 @@
 #include <future>
 
 #include "analysis/shin/shin_problem.hpp"
+#include "check/simp_store.hpp"
 #include "check/stages/stage.hpp"
 #include "core/format.hpp"
 #include "topopt/simp.hpp"
@@ -38,8 +39,16 @@ void stage_topopt(Context& ctx, StageRecord& rec) {
   o.max_iterations = three_d ? kMaxIterations3d : kMaxIterations2d;
   int last_reported = 0;
   const bool reuse = ctx.options.reuse && ctx.options.reuse->topopt;
-  topopt::SimpResult r = reuse ? *ctx.options.reuse->topopt
-                             : topopt::run_simp(problem, o, [&](const topopt::IterationRecord& it) {
+  // A result stored by an earlier run with the same inputs (`blue check --cache DIR`).
+  StageCache* cache = reuse ? nullptr : ctx.options.cache;
+  std::optional<topopt::SimpResult> stored;
+  if (cache)
+    if (const std::optional<nlohmann::json> doc = cache->read_file(rec.key, ctx.hash_of(rec.key)))
+      stored = simp_from_json(*doc, o);
+  // (Nothing is noted: a stored result is the same result, and the report stays the same.)
+  topopt::SimpResult r = reuse    ? *ctx.options.reuse->topopt
+                         : stored ? std::move(*stored)
+                                  : topopt::run_simp(problem, o, [&](const topopt::IterationRecord& it) {
                                  if (it.iteration - last_reported < 25) return;
                                  last_reported = it.iteration;
                                  ctx.report(rec.key, "      topopt iteration " + std::to_string(it.iteration) +
@@ -47,6 +56,7 @@ void stage_topopt(Context& ctx, StageRecord& rec) {
                                                          " J, volume " + format_number(it.volume_fraction, 3) +
                                                          ", change " + format_number(it.change, 3));
                                });
+  if (cache && !stored) cache->write_file(rec.key, ctx.hash_of(rec.key), simp_to_json(r));
   add_notes(ctx, rec.key, problem.notes);
   add_notes(ctx, rec.key, print_notes);
   add_notes(ctx, rec.key, r.notes);

@@ -9,6 +9,7 @@
 #include "tools/cli/design_option.hpp"
 #include "check/assumptions.hpp"
 #include "check/pipeline.hpp"
+#include "check/stage_cache.hpp"
 #include "reports/views.hpp"
 
 namespace blue::cli {
@@ -24,6 +25,7 @@ struct CheckArgs {
   bool assumptions = false;
   double assumption_step = 10;  // [%]
   std::vector<std::string> assumptions_under;
+  std::string cache;  // --cache DIR
 };
 
 }  // namespace
@@ -54,6 +56,10 @@ void register_check(CLI::App& app, Cli& cli) {
   sub->add_option("--assumptions-under", args->assumptions_under,
                   "With --assumptions, move only the assumed values under this design path (repeatable), "
                   "e.g. --assumptions-under transmission. --assumptions-under robot.dimensions");
+  sub->add_option("--cache", args->cache,
+                  "Keep stage results in this folder (created if missing), keyed by the hash of each stage's "
+                  "inputs and the tool version, and reuse them in later runs: the shin optimization is not run "
+                  "again while the shin: and materials: sections are unchanged");
   add_set_option(sub, args->set);
   sub->footer(
       "Examples:\n"
@@ -74,6 +80,13 @@ void register_check(CLI::App& app, Cli& cli) {
     options.topopt = args->topopt == "3d" ? check::TopoptMode::three_d : check::TopoptMode::two_d;
     check::check_input_files(design);  // before --out is created: a bad design leaves nothing behind
     if (!args->out.empty()) require_writable_dir(args->out, "--out", /*create=*/true);
+
+    // The stage cache: in memory for the runs of --assumptions, and in the --cache folder.
+    std::unique_ptr<check::StageCache> cache;
+    if (args->assumptions || !args->cache.empty()) {
+      cache = std::make_unique<check::StageCache>(8, args->cache);
+      options.cache = cache.get();
+    }
 
     // 2) Run every stage into one Run value.
     check::Run run = check::run_check(design, options, progress_printer(args->quiet));

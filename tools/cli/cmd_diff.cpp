@@ -13,6 +13,7 @@
 #include "tools/cli/cli.hpp"
 #include "tools/cli/design_option.hpp"
 #include "check/pipeline.hpp"
+#include "check/stage_cache.hpp"
 
 namespace blue::cli {
 namespace {
@@ -34,7 +35,7 @@ std::string read_file(const std::string& path) {
 
 // A results document from a results.json (a file whose text is a JSON object) or a design file
 // (run through the whole pipeline, as `blue check --json` does).
-nlohmann::json results_of(const std::string& path, bool quiet) {
+nlohmann::json results_of(const std::string& path, bool quiet, check::StageCache& cache) {
   const std::string text = read_file(path);
   const auto first = text.find_first_not_of(" \t\r\n");
   if (first != std::string::npos && text[first] == '{') {
@@ -48,6 +49,7 @@ nlohmann::json results_of(const std::string& path, bool quiet) {
   progress(quiet, "diff: running blue check on " + path + " ...");
   check::Options options;
   options.quiet = true;
+  options.cache = &cache;  // shared by both sides: the stages a change does not reach run once
   return reports::to_json(check::run_check(design, options));
 }
 
@@ -74,8 +76,9 @@ void register_diff(CLI::App& app, Cli& cli) {
       "Exit codes: 0 no check changed, 1 some check changed verdict or utilisation,\n"
       "2 bad input or usage.");
   sub->callback([args, &cli]() {
-    const nlohmann::json a = results_of(args->a, args->quiet);
-    const nlohmann::json b = results_of(args->b, args->quiet);
+    check::StageCache cache;
+    const nlohmann::json a = results_of(args->a, args->quiet, cache);
+    const nlohmann::json b = results_of(args->b, args->quiet, cache);
     if (!args->out.empty()) require_writable_dir(args->out, "--out", /*create=*/true);
     const reports::ResultsDiff d = reports::diff_results(a, b, args->a, args->b);
     if (!args->out.empty()) {

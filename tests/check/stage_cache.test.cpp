@@ -1,0 +1,135 @@
+// Stage results cached by their inputs (check/stage_cache.hpp): a stage whose declared inputs
+// are unchanged is taken from the cache, with the same checks as running it; a change reaches
+// exactly the stages that read it; a cache folder serves a later run.
+#include <catch2/catch.hpp>
+
+#include <filesystem>
+
+#include <unistd.h>
+
+#include "analysis/design/design.hpp"
+#include "check/pipeline.hpp"
+#include "check/simp_store.hpp"
+#include "check/stage_cache.hpp"
+#include "reports/results.hpp"
+
+using namespace blue;
+
+namespace {
+
+bool reused(const check::Run& r, const std::string& stage) {
+  const check::StageRecord* s = r.stage(stage);
+  REQUIRE(s != nullptr);
+  return s->reused;
+}
+
+// What a run found: its checks, notes and stage records, as results.json writes them, without
+// the stage timings (the typed sections carry wall times of their own).
+nlohmann::json comparable(const check::Run& r) {
+  const nlohmann::json j = reports::to_json(r);
+  nlohmann::json stages = j["stages"];
+  for (auto& s : stages) s.erase("seconds");
+  return {{"checks", j["checks"]}, {"notes", j["notes"]}, {"stages", stages}, {"verdict", j["verdict"]}};
+}
+
+}  // namespace
+
+TEST_CASE("stage cache: a second run of the same design takes every stage from the cache, with the same results",
+          "[check][cache][regression]") {
+  const design::Design d = design::load_embedded_design();
+  check::StageCache cache;
+  check::Options o;
+  o.quiet = true;
+  o.cache = &cache;
+  const check::Run first = check::run_check(d, o);
+  for (const check::StageRecord& s : first.stages) CHECK_FALSE(s.reused);
+  const check::Run second = check::run_check(d, o);
+  for (const check::StageRecord& s : second.stages) CHECK(s.reused);
+  CHECK(comparable(second) == comparable(first));
+  // And the same as a run without any cache.
+  check::Options plain;
+  plain.quiet = true;
+  CHECK(comparable(check::run_check(d, plain)) == comparable(first));
+}
+
+TEST_CASE("stage cache: an input-power change re-runs the transmission stage only; a shin change re-runs the shin "
+          "optimization and everything after it",
+          "[check][cache][regression]") {
+  const design::Design d = design::load_embedded_design();
+  check::StageCache cache;
+  check::Options o;
+  o.quiet = true;
+  o.cache = &cache;
+  (void)check::run_check(d, o);
+  const design::Design wider = design::load_embedded_design({{"transmission.input_power", "9 W"}});
+  const check::Run w = check::run_check(wider, o);
+  for (const char* s : {"topopt", "shin_mesh", "mass", "bench", "dynamics", "shin", "urdf"}) CHECK(reused(w, s));
+  CHECK_FALSE(reused(w, "transmission"));
+  // The same checks as a run of that design without a cache.
+  check::Options plain;
+  plain.quiet = true;
+  CHECK(comparable(w) == comparable(check::run_check(wider, plain)));
+
+  const design::Design thinner = design::load_embedded_design({{"shin.volume_fraction", "0.35"}});
+  const check::Run t = check::run_check(thinner, o);
+  CHECK_FALSE(reused(t, "topopt"));
+  CHECK_FALSE(reused(t, "mass"));  // the shin's mesh is an input of the mass properties
+}
+
+TEST_CASE("stage cache: a cache folder gives a later run the shin optimization, the same result as computing it",
+          "[check][cache][regression]") {
+  const std::filesystem::path dir =
+      std::filesystem::temp_directory_path() / ("blue-stage-cache-" + std::to_string(::getpid()));
+  std::filesystem::remove_all(dir);
+  const design::Design d = design::load_embedded_design();
+  check::Options o;
+  o.quiet = true;
+  nlohmann::json first;
+  {
+    check::StageCache cache(8, dir.string());
+    o.cache = &cache;
+    first = comparable(check::run_check(d, o));
+  }
+  std::size_t files = 0;
+  for (const auto& e : std::filesystem::directory_iterator(dir)) files += e.path().extension() == ".json";
+  CHECK(files == 1);  // the shin optimization's document
+  check::StageCache later(8, dir.string());  // a new process: nothing in memory
+  o.cache = &later;
+  CHECK(comparable(check::run_check(d, o)) == first);
+  std::filesystem::remove_all(dir);
+}
+
+TEST_CASE("simp_store: a shin optimization's document reads back to the same result", "[check][cache][closed-form]") {
+  topopt::SimpResult r;
+  r.problem = "shin";
+  r.grid.nelx = 2;
+  r.grid.nely = 3;
+  r.grid.h = 1e-3;
+  r.thickness = 5e-3;
+  r.xPhys = Eigen::VectorXd::LinSpaced(6, 0.1, 0.9);
+  r.passive = {0, 1, -1, 0, 0, 0};
+  r.compliance = 1.0 / 3.0;
+  r.iterations = 2;
+  r.converged = true;
+  r.volume_fraction = 0.5;
+  r.history = {{1, 2.5, 0.5, 0.2, NAN, 0.01, 0}, {2, 1.0 / 3.0, 0.5, 0.005, NAN, 0.01, 0}};
+  r.notes = {"a note"};
+  topopt::SimpOptions o;
+  o.volfrac = 0.5;
+  const std::optional<topopt::SimpResult> back = check::simp_from_json(check::simp_to_json(r), o);
+  REQUIRE(back);
+  CHECK(back->xPhys == r.xPhys);
+  CHECK(back->passive == r.passive);
+  CHECK(back->compliance == r.compliance);  // round-trip precision: bit for bit
+  CHECK(back->history.size() == 2);
+  CHECK(std::isnan(back->history[0].beta));
+  CHECK(back->history[1].compliance == r.history[1].compliance);
+  CHECK(back->notes == r.notes);
+  CHECK(back->options.volfrac == 0.5);
+  // A document of another layout is a miss, not an error.
+  nlohmann::json other = check::simp_to_json(r);
+  other["layout"] = 99;
+  CHECK_FALSE(check::simp_from_json(other, o));
+  other.erase("layout");
+  CHECK_FALSE(check::simp_from_json(other, o));
+}
