@@ -14,6 +14,7 @@
 #include <string>
 #include <string_view>
 
+#include "analysis/file_guard.hpp"
 #include "analysis/input_error.hpp"
 
 namespace blue {
@@ -37,10 +38,14 @@ inline void require_writable_dir(const std::filesystem::path& dir, std::string_v
 /// Writes `path` atomically: `write` fills a stream opened on a temporary file next to
 /// `path` (binary mode); on success the file is flushed, fsync'ed and renamed into place.
 /// If `write` throws, the temporary file is removed and the exception propagates.
-/// Throws InputError if the folder does not exist or is not writable.
+/// Throws InputError if the folder does not exist or is not writable, and, before anything is
+/// written, when `path` is not a regular file or absent (file_guard.hpp's output_target: a
+/// device node, FIFO, directory or symbolic link is never replaced; a path the user named is
+/// resolved first with output_target(path, Symlinks::write_through) to write through a link).
 inline void write_file_atomically(const std::filesystem::path& path,
                                   const std::function<void(std::ostream&)>& write) {
   namespace fs = std::filesystem;
+  (void)output_target(path, Symlinks::refuse);
   const fs::path dir = path.parent_path().empty() ? fs::path(".") : path.parent_path();
   require_writable_dir(dir, "output folder");
   std::random_device rd;
