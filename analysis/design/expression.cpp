@@ -6,6 +6,7 @@
 
 #include "analysis/design/design_node.hpp"
 #include "analysis/input_error.hpp"
+#include "analysis/utf8.hpp"
 
 namespace blue::design {
 namespace {
@@ -19,6 +20,9 @@ class Evaluator {
   Evaluator(std::string_view text, const Symbols& symbols) : text_(text), symbols_(symbols) {}
 
   units::Quantity run() {
+    if (text_.size() > kMaxExpressionLength)
+      fail("is " + std::to_string(text_.size()) + " characters long, more than the limit of " +
+           std::to_string(kMaxExpressionLength) + " for one expression");
     units::Quantity q = expr();
     skip_space();
     if (pos_ < text_.size()) fail("unexpected '" + std::string(1, text_[pos_]) + "'");
@@ -28,7 +32,7 @@ class Evaluator {
 
  private:
   [[noreturn]] void fail(const std::string& why) const {
-    throw InputError("expression '" + std::string(text_) + "': " + why + " (at character " +
+    throw InputError("expression '" + printable_text(text_, 120) + "': " + why + " (at character " +
                      std::to_string(pos_ + 1) + ")");
   }
   void skip_space() {
@@ -78,7 +82,19 @@ class Evaluator {
     }
   }
 
+  // Each nested '(' or unary sign is one level deeper (the recursion of factor()).
+  struct Deeper {
+    explicit Deeper(Evaluator& e) : e_(e) {
+      if (++e_.depth_ > kMaxExpressionDepth)
+        e_.fail("nested more than " + std::to_string(kMaxExpressionDepth) +
+                " levels deep (parentheses and unary signs), the limit for one expression");
+    }
+    ~Deeper() { --e_.depth_; }
+    Evaluator& e_;
+  };
+
   units::Quantity factor() {
+    const Deeper level(*this);
     if (eat('-')) {
       units::Quantity q = factor();
       q.si = -q.si;
@@ -169,6 +185,7 @@ class Evaluator {
   std::string_view text_;
   const Symbols& symbols_;
   std::size_t pos_ = 0;
+  int depth_ = 0;
 };
 
 }  // namespace

@@ -23,6 +23,13 @@
 
 namespace blue::design {
 
+/// Longest expression evaluated [characters]: a design's expressions are a line long; a longer
+/// text is refused before parsing, naming this limit.
+inline constexpr std::size_t kMaxExpressionLength = 4096;
+/// Deepest nesting of parentheses and unary signs: the evaluator is recursive, and 20,000
+/// nested parentheses would overflow the stack. Refused naming this limit.
+inline constexpr int kMaxExpressionDepth = 64;
+
 /// Named quantities an expression may use (SI values with their dimension).
 using Symbols = std::map<std::string, units::Quantity, std::less<>>;
 
@@ -31,7 +38,8 @@ bool mentions_symbol(std::string_view text, const Symbols& symbols);
 
 /// Evaluates `text`. Throws InputError naming the text and the position for a syntax error,
 /// an unknown name (with the nearest known one), a sum of different dimensions, a division
-/// by zero or a non-finite result.
+/// by zero, a non-finite result, a text longer than kMaxExpressionLength or nested deeper than
+/// kMaxExpressionDepth.
 units::Quantity evaluate_expression(std::string_view text, const Symbols& symbols);
 
 }  // namespace blue::design
