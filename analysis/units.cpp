@@ -282,6 +282,8 @@ Quantity parse_impl(std::string_view text_in, const Dimension* expected) {
   const double v = std::strtod(begin, &end);
   if (end == begin) throw InputError("'" + text + "' is not a number with a unit");
   const std::string num_part(begin, static_cast<const char*>(end));
+  if (num_part.find_first_of("xX") != std::string::npos)
+    throw InputError("'" + text + "' is a hexadecimal number; write the value in decimal (0x10 is 16)");
   for (char c : num_part)
     if (std::isalpha(static_cast<unsigned char>(c)) && c != 'e' && c != 'E')
       throw InputError("'" + text + "' is not a finite number (nan and inf are not allowed)");

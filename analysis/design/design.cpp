@@ -4,8 +4,12 @@
 #include <fstream>
 #include <sstream>
 
+#include <yaml-cpp/depthguard.h>
+
 #include "analysis/design/yaml_lint.hpp"
+#include "analysis/file_guard.hpp"
 #include "analysis/input_error.hpp"
+#include "analysis/utf8.hpp"
 
 namespace blue::design {
 
@@ -45,12 +49,15 @@ void parse_requirements(const DesignNode& root, Design& d) {
 
 // `robot.dimensions`, in file order: each a length (or any quantity) that later dimensions
 // and every quantity of the file may name in an expression.
-std::shared_ptr<const Symbols> parse_dimensions(const YAML::Node& yaml, const std::string& file_name) {
+std::shared_ptr<const Symbols> parse_dimensions(const YAML::Node& yaml, const std::string& file_name,
+                                                std::map<std::string, std::string>& places) {
   auto symbols = std::make_shared<Symbols>();
   const YAML::Node robot = yaml["robot"];
   if (!robot || !robot.IsMap() || !robot["dimensions"] || !robot["dimensions"].IsMap()) return symbols;
   const DesignNode dims(robot["dimensions"], file_name, "robot.dimensions");
-  for (const auto& [name, node] : dims.entries()) {
+  const auto entries = dims.entries();
+  for (std::size_t i = 0; i < entries.size(); ++i) {
+    const auto& [name, node] = entries[i];
     bool is_unit = false;
     try {
       units::factor(name);
@@ -61,14 +68,35 @@ std::shared_ptr<const Symbols> parse_dimensions(const YAML::Node& yaml, const st
     if (!node.is_scalar()) node.fail("", "expected a value with a unit, e.g. 0.20 m");
     units::Quantity q;
     const std::string& text = node.yaml().Scalar();
+    // A dimension may use only those above it: itself or one below it is named as such (not as
+    // "not a number with a unit").
+    for (std::size_t k = i; k < entries.size(); ++k) {
+      if (!mentions_symbol(text, Symbols{{entries[k].first, units::Quantity{}}})) continue;
+      if (k == i) node.fail("", "uses itself ('" + name + "'): a dimension cannot be defined by itself");
+      const YAML::Node other = entries[k].second.yaml();
+      if (other.IsScalar() && mentions_symbol(other.Scalar(), Symbols{{name, units::Quantity{}}}))
+        node.fail("", "'" + name + "' and '" + entries[k].first + "' (line " + std::to_string(entries[k].second.line()) +
+                          ") are defined by each other, a cycle: state one of them as a value with a unit");
+      node.fail("", "uses '" + entries[k].first + "', which is stated below it (line " + std::to_string(entries[k].second.line()) +
+                        "): a dimension may use only the dimensions above it; move '" + entries[k].first + "' up");
+    }
     try {
       q = mentions_symbol(text, *symbols) ? evaluate_expression(text, *symbols) : units::parse(text);
     } catch (const InputError& e) {
-      throw InputError(node.where() + " = " + text + ": " + e.what());
+      // A word that is neither a unit nor a dimension: the expression reader names it (with
+      // the nearest dimension), which says more than "not a number with a unit".
+      std::string why = e.what();
+      try {
+        (void)evaluate_expression(text, *symbols);
+      } catch (const InputError& e2) {
+        if (std::string(e2.what()).find("unknown name") != std::string::npos) why = e2.what();
+      }
+      throw InputError(node.where() + " = " + printable_text(text) + ": " + why);
     }
     if (q.dimension == units::dim::none && text.find_first_of("abcdefghijklmnopqrstuvwxyz") == std::string::npos)
       node.fail("", "a dimension needs a unit, e.g. 0.20 m");
     (*symbols)[name] = q;
+    places[name] = node.line() > 0 ? file_name + ":" + std::to_string(node.line()) : "--set robot.dimensions." + name;
   }
   return symbols;
 }
@@ -115,10 +143,18 @@ void reconcile_belt_stages(const DesignNode& root, Design& d) {
 
 Design load_design_text(const std::string& text, const std::string& file_name,
                         const std::vector<Override>& overrides) {
+  // Text that reaches every report and results.json: UTF-8, refused with the byte's place.
+  if (const std::size_t bad = first_invalid_utf8(text); bad != std::string::npos)
+    throw InputError(printable_text(file_name) + ": not UTF-8 at " + byte_place(text, bad) +
+                     ": save the design file as UTF-8 (a Latin-1 'é' is the byte 0xE9; in UTF-8 it is 0xC3 0xA9)");
   refuse_duplicate_keys(text, file_name);
   YAML::Node yaml;
   try {
     yaml = YAML::Load(text);
+  } catch (const YAML::DeepRecursion& e) {
+    throw InputError(file_name + (e.mark.line >= 0 ? ":" + std::to_string(e.mark.line + 1) : std::string()) +
+                     ": maps and lists nested more than " + std::to_string(kMaxYamlDepth) +
+                     " levels deep, the limit for a design file");
   } catch (const YAML::Exception& e) {
     std::ostringstream m;
     m << file_name;
@@ -126,10 +162,12 @@ Design load_design_text(const std::string& text, const std::string& file_name,
     m << ": not valid YAML: " << e.msg;
     throw InputError(m.str());
   }
+  refuse_extra_documents(text, file_name);
   if (!yaml.IsMap()) throw InputError(file_name + ": a design file must be a YAML map of sections");
   apply_overrides(yaml, overrides);
-  const std::shared_ptr<const Symbols> symbols = parse_dimensions(yaml, file_name);
-  const DesignNode root(yaml, file_name, "", symbols);
+  auto places = std::make_shared<std::map<std::string, std::string>>();
+  const std::shared_ptr<const Symbols> symbols = parse_dimensions(yaml, file_name, *places);
+  const DesignNode root(yaml, file_name, "", symbols, places);
   root.expect_keys(kSections);
 
   Design d;
@@ -164,6 +202,9 @@ Design load_design_text(const std::string& text, const std::string& file_name,
 }
 
 Design load_design_file(const std::string& path, const std::vector<Override>& overrides) {
+  // A FIFO, a device (/dev/zero) or a folder is refused before it is opened; so is a file
+  // larger than any design (BLUE's is 30 kB).
+  (void)require_input_file(path, "design file", kMaxDesignFileBytes);
   std::ifstream in(path, std::ios::binary);
   if (!in) throw InputError(path + ": cannot open design file");
   std::ostringstream ss;

@@ -16,6 +16,7 @@
 ///   control       feedback-linearization poles
 ///   trajectories  reference motions for the motor verdict
 ///   tests         bench logs of the built robot: overlaid, fitted, optionally used by the verdict
+#include <cstdint>
 #include <map>
 #include <optional>
 #include <string>
@@ -73,12 +74,17 @@ struct Design {
   std::optional<DesignNode> root;
 };
 
+/// Largest design file read [bytes] (BLUE's is about 30 kB): larger files, and paths that are
+/// not regular files (a FIFO, /dev/zero, a folder), are refused before they are read.
+inline constexpr std::uint64_t kMaxDesignFileBytes = 16ull << 20;
+
 /// Loads and validates a design file. Throws InputError with file:line: path for any
 /// problem (see DesignNode). Every section parser of every module runs here, so a bad
 /// file is refused before any stage starts.
 /// `overrides` (`--set`) are applied to the parsed file before any section is read.
 Design load_design_file(const std::string& path, const std::vector<Override>& overrides = {});
-/// Loads a design from text (used for the embedded design and in tests).
+/// Loads a design from text (used for the embedded design and in tests). The text must be
+/// UTF-8 and one YAML document, nested at most 64 levels (refused with file:line otherwise).
 Design load_design_text(const std::string& text, const std::string& file_name,
                         const std::vector<Override>& overrides = {});
 /// The embedded BLUE design (analysis/design/blue.yaml compiled into the binary).

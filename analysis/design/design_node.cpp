@@ -6,6 +6,7 @@
 #include <sstream>
 
 #include "analysis/input_error.hpp"
+#include "analysis/utf8.hpp"
 
 namespace blue::design {
 
@@ -41,20 +42,28 @@ std::string nearest(const std::string& word, const std::vector<std::string>& can
 namespace {
 std::string scalar_text(const YAML::Node& n) {
   if (!n.IsDefined() || n.IsNull()) return "(empty)";
-  if (n.IsScalar()) return n.Scalar();
+  if (n.IsScalar()) return printable_text(n.Scalar());
   if (n.IsSequence()) return "(a list)";
   return "(a map)";
 }
 
-// "names used (SI): robot.dimensions.femur = 0.2 m, robot.dimensions.shin = 0.2 m" for the names `text` uses.
-std::string names_used(const std::string& text, const Symbols& symbols) {
-  std::string s;
+// "names used (SI): robot.dimensions.femur = 0.2 m (blue.yaml:170), robot.dimensions.shin = 0.2 m
+// (blue.yaml:171)" for the names `text` uses; a name whose value is zero is listed first, as
+// "robot.dimensions.femur = 0 m (blue.yaml:170) is zero", since it is the likely cause.
+std::string names_used(const std::string& text, const Symbols& symbols,
+                       const std::map<std::string, std::string>* places = nullptr) {
+  std::string s, zero;
   for (const auto& [name, q] : symbols) {
     if (!mentions_symbol(text, Symbols{{name, q}})) continue;
     std::ostringstream v;
     v << q.si << ' ' << q.dimension.to_string();
-    s += (s.empty() ? std::string() : std::string(", ")) + "robot.dimensions." + name + " = " + v.str();
+    std::string item = "robot.dimensions." + name + " = " + v.str();
+    if (places)
+      if (const auto it = places->find(name); it != places->end()) item += " (" + it->second + ")";
+    if (q.si == 0.0) zero += (zero.empty() ? std::string() : std::string(", ")) + item + " is zero";
+    else s += (s.empty() ? std::string() : std::string(", ")) + item;
   }
+  if (!zero.empty()) return zero + (s.empty() ? std::string() : "; other names used (SI): " + s);
   return "names used (SI): " + s;
 }
 
@@ -85,8 +94,16 @@ DesignNode::DesignNode(YAML::Node node, std::string file, std::string path)
 DesignNode::DesignNode(YAML::Node node, std::string file, std::string path, std::shared_ptr<const Symbols> symbols)
     : node_(std::move(node)), file_(std::move(file)), path_(std::move(path)), symbols_(std::move(symbols)) {}
 
+DesignNode::DesignNode(YAML::Node node, std::string file, std::string path, std::shared_ptr<const Symbols> symbols,
+                       std::shared_ptr<const std::map<std::string, std::string>> symbol_places)
+    : node_(std::move(node)),
+      file_(std::move(file)),
+      path_(std::move(path)),
+      symbols_(std::move(symbols)),
+      symbol_places_(std::move(symbol_places)) {}
+
 DesignNode DesignNode::make(YAML::Node node, std::string path) const {
-  return DesignNode(std::move(node), file_, std::move(path), symbols_);
+  return DesignNode(std::move(node), file_, std::move(path), symbols_, symbol_places_);
 }
 
 const Symbols& DesignNode::symbols() const {
@@ -113,13 +130,18 @@ std::string DesignNode::child_path(const std::string& key) const {
 std::string DesignNode::where(const std::string& key) const {
   int ln = line();
   std::string p = path_;
+  // A scalar without a place in the file was set on the command line (`--set PATH=VALUE`
+  // replaces the node with one that has no mark): the message blames --set, not the file.
+  bool from_set = key.empty() && node_.IsDefined() && node_.IsScalar() && node_.Mark().line < 0;
   if (!key.empty()) {
     p = child_path(key);
     if (node_.IsMap() && node_[key].IsDefined()) {
       const YAML::Mark m = node_[key].Mark();
       if (m.line >= 0) ln = m.line + 1;
+      else from_set = node_[key].IsScalar();
     }
   }
+  if (from_set) return "--set " + (p.empty() ? std::string("(top level)") : p);
   std::ostringstream o;
   o << file_;
   if (ln > 0) o << ':' << ln;
@@ -208,7 +230,7 @@ double DesignNode::as_quantity(const units::Dimension& expected, Bound bound) co
       try {
         q = evaluate_expression(text, *symbols_);
       } catch (const InputError& e) {
-        throw InputError(std::string(e.what()) + "; " + names_used(text, *symbols_));
+        throw InputError(std::string(e.what()) + "; " + names_used(text, *symbols_, symbol_places_.get()));
       }
       if (q.dimension != expected)
         throw InputError("expected a " + units::describe(expected) + ", the expression gives a " +
@@ -218,9 +240,20 @@ double DesignNode::as_quantity(const units::Dimension& expected, Bound bound) co
       v = units::parse_as(text, expected);
     }
   } catch (const InputError& e) {
-    throw InputError(where() + " = " + node_.Scalar() + ": " + e.what());
+    throw InputError(where() + " = " + printable_text(node_.Scalar()) + ": " + printable_text(e.what(), 4000));
   }
-  if (!within(v, bound)) throw InputError(where() + " = " + node_.Scalar() + ": " + bound_rule(bound));
+  if (!within(v, bound)) {
+    // A value written from dimensions that breaks its rule: name the dimensions (and their
+    // lines), since the cause is usually there (a dimension stated as 0 mm).
+    const std::string& text = node_.Scalar();
+    const bool derived = symbols_ && mentions_symbol(text, *symbols_);
+    std::ostringstream got;
+    got << v;
+    throw InputError(where() + " = " + printable_text(text) + ": " + bound_rule(bound) +
+                     (derived ? " (it evaluates to " + got.str() + " " + expected.to_string() + "; " +
+                                    names_used(text, *symbols_, symbol_places_.get()) + ")"
+                              : std::string()));
+  }
   return v;
 }
 
@@ -260,9 +293,9 @@ double DesignNode::as_number(Bound bound) const {
       v = units::parse_as(text, units::dim::none);
     }
   } catch (const InputError& e) {
-    throw InputError(where() + " = " + node_.Scalar() + ": " + e.what());
+    throw InputError(where() + " = " + printable_text(node_.Scalar()) + ": " + printable_text(e.what(), 4000));
   }
-  if (!within(v, bound)) throw InputError(where() + " = " + node_.Scalar() + ": " + bound_rule(bound));
+  if (!within(v, bound)) throw InputError(where() + " = " + printable_text(node_.Scalar()) + ": " + bound_rule(bound));
   return v;
 }
 

@@ -9,6 +9,7 @@
 #include <functional>
 #include <memory>
 #include <initializer_list>
+#include <map>
 #include <optional>
 #include <string>
 #include <vector>
@@ -33,6 +34,10 @@ class DesignNode {
   /// The same, with the named dimensions that quantities below this node may use in
   /// expressions ("femur - 40 mm"; see expression.hpp). Children inherit them.
   DesignNode(YAML::Node node, std::string file, std::string path, std::shared_ptr<const Symbols> symbols);
+  /// The same, with where each name is stated ("blue.yaml:170"), so that a value derived from
+  /// a dimension that breaks its rule names the dimension's line too.
+  DesignNode(YAML::Node node, std::string file, std::string path, std::shared_ptr<const Symbols> symbols,
+             std::shared_ptr<const std::map<std::string, std::string>> symbol_places);
   /// The names quantities may use (empty when none).
   const Symbols& symbols() const;
 
@@ -107,6 +112,7 @@ class DesignNode {
   std::string file_;
   std::string path_;
   std::shared_ptr<const Symbols> symbols_;
+  std::shared_ptr<const std::map<std::string, std::string>> symbol_places_;
 };
 
 /// Levenshtein distance, for "did you mean" hints.

@@ -5,6 +5,7 @@
 #include "analysis/design/design_node.hpp"
 #include "analysis/input_error.hpp"
 #include "analysis/text.hpp"
+#include "analysis/utf8.hpp"
 
 namespace blue::design {
 namespace {
@@ -69,18 +70,21 @@ YAML::Node sequence_element(const YAML::Node& seq, const std::string& seg, const
 }  // namespace
 
 Override parse_override(const std::string& text) {
+  const std::string shown = "--set " + printable_text(text);  // newlines and bad bytes never echoed raw
   const std::size_t eq = text.find('=');
   if (eq == std::string::npos)
-    throw InputError("--set " + text + ": expected KEY=VALUE, e.g. --set robot.dimensions.femur=250mm");
+    throw InputError(shown + ": expected KEY=VALUE, e.g. --set robot.dimensions.femur=250mm");
   Override o{trim(text.substr(0, eq)), trim(text.substr(eq + 1))};
-  if (o.path.empty()) throw InputError("--set " + text + ": the key before '=' is empty");
-  if (o.value.empty()) throw InputError("--set " + text + ": the value after '=' is empty");
+  if (o.path.empty()) throw InputError(shown + ": the key before '=' is empty");
+  if (o.value.empty()) throw InputError(shown + ": the value after '=' is empty");
+  if (const std::size_t bad = first_invalid_utf8(text); bad != std::string::npos)
+    throw InputError(shown + ": not UTF-8 at " + byte_place(text, bad) + ": write the key and value as UTF-8 text");
   return o;
 }
 
 void apply_overrides(YAML::Node& root, const std::vector<Override>& overrides) {
   for (const Override& o : overrides) {
-    const std::string where = "--set " + o.path + "=" + o.value;
+    const std::string where = "--set " + printable_text(o.path + "=" + o.value);
     const std::vector<std::string> segs = split_path(o.path, where);
     YAML::Node node;
     node.reset(root);

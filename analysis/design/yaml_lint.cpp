@@ -82,8 +82,12 @@ class DuplicateKeyFinder : public YAML::EventHandler {
   void count() {
     if (++events_ > max_events_) throw TooManyEvents{};
   }
-  void open(bool is_map, const YAML::Mark&) {
+  void open(bool is_map, const YAML::Mark& mark) {
     count();
+    if (stack_.size() >= static_cast<std::size_t>(kMaxYamlDepth))
+      throw InputError(file_ + (mark.line >= 0 ? ":" + std::to_string(mark.line + 1) : std::string()) +
+                       ": maps and lists nested more than " + std::to_string(kMaxYamlDepth) +
+                       " levels deep, the limit for a design file");
     Frame child;
     child.is_map = is_map;
     if (!stack_.empty()) child.path = child_path(stack_.back());
@@ -119,6 +123,53 @@ void refuse_duplicate_keys(const std::string& text, const std::string& file_name
   } catch (const DuplicateKeyFinder::TooManyEvents&) {
     // More events than the text can hold: a parser loop, not a design; YAML::Load decides.
   }
+}
+
+namespace {
+
+// Counts the nodes of one document and remembers where it starts.
+class DocumentProbe : public YAML::EventHandler {
+ public:
+  void OnDocumentStart(const YAML::Mark& mark) override { start = mark; }
+  void OnDocumentEnd() override {}
+  void OnNull(const YAML::Mark&, YAML::anchor_t) override {}
+  void OnAlias(const YAML::Mark&, YAML::anchor_t) override { ++nodes; }
+  void OnScalar(const YAML::Mark&, const std::string&, YAML::anchor_t, const std::string&) override { ++nodes; }
+  void OnSequenceStart(const YAML::Mark&, const std::string&, YAML::anchor_t, YAML::EmitterStyle::value) override {
+    ++nodes;
+  }
+  void OnSequenceEnd() override {}
+  void OnMapStart(const YAML::Mark&, const std::string&, YAML::anchor_t, YAML::EmitterStyle::value) override {
+    ++nodes;
+  }
+  void OnMapEnd() override {}
+  YAML::Mark start = YAML::Mark::null_mark();
+  std::size_t nodes = 0;
+};
+
+std::string at_line(const std::string& file_name, const YAML::Mark& m) {
+  return file_name + (m.line >= 0 ? ":" + std::to_string(m.line + 1) : std::string());
+}
+
+}  // namespace
+
+void refuse_extra_documents(const std::string& text, const std::string& file_name) {
+  std::istringstream in(text);
+  YAML::Parser parser(in);
+  DocumentProbe first, second;
+  try {
+    if (!parser.HandleNextDocument(first)) return;
+    if (!parser.HandleNextDocument(second)) return;
+  } catch (const YAML::Exception& e) {
+    // The first document loaded, so the error is in what follows it: a second document.
+    throw InputError(at_line(file_name, e.mark) + ": text after the first YAML document is not valid YAML (" + e.msg +
+                     "); a design file is one document: remove everything after it");
+  }
+  // A lone "---" or "..." at the end opens an empty document: harmless, accepted.
+  if (second.nodes == 0) return;
+  throw InputError(at_line(file_name, second.start) +
+                   ": a second YAML document starts here; a design file is one document (blue reads only the "
+                   "first, so everything from here on would be ignored): merge it into the first or remove it");
 }
 
 }  // namespace blue::design

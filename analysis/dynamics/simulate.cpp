@@ -161,7 +161,14 @@ SimResult simulate(const Model& model, const std::vector<Actuator>& actuators, c
   if (spring)
     for (int j = 0; j < n; ++j) x[plant.s_off() + j] = q0[j], x[plant.s_off() + n + j] = v0[j];
 
-  const long ticks = std::lround(opt.duration / opt.control_period);
+  // Refused before the result's rows are allocated (a duration of 1e5 s at 1 kHz is 1e8 rows).
+  const double tick_count = opt.duration / opt.control_period;
+  if (!(tick_count <= static_cast<double>(kMaxSimulationTicks)))
+    require(false, "simulation duration", opt.duration, "s",
+            "is " + std::to_string(static_cast<long long>(std::min(tick_count, 1e18))) +
+                " control periods of " + std::to_string(opt.control_period * 1e3) + " ms, more than the limit of " +
+                std::to_string(kMaxSimulationTicks) + " control periods for one simulation");
+  const long ticks = std::lround(tick_count);
   const int every = std::max(1, opt.record_every);
   const long samples = ticks / every + 1;
   SimResult r;

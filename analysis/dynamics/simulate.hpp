@@ -52,6 +52,11 @@ struct Reference {
 /// q_d(t) = standing + Σ offset + amplitude sin(2π t / period + phase), and derivatives.
 void evaluate_reference(const TrajectorySpec& traj, const Eigen::VectorXd& standing, double t, Reference& ref);
 
+/// Most control periods one simulation runs (duration / control period): 2 million is 2000 s at
+/// BLUE's 1 kHz; every period records a row of ten n-column matrices, so a longer run is
+/// refused (InputError naming this limit) before anything is allocated.
+inline constexpr long kMaxSimulationTicks = 2000000;
+
 /// Simulation settings.
 struct SimOptions {
   double duration = 1.0;           ///< [s]

@@ -1,5 +1,8 @@
 #include "analysis/dynamics/spec.hpp"
 
+#include <Eigen/Eigenvalues>
+
+#include <algorithm>
 #include <cmath>
 #include <sstream>
 
@@ -51,13 +54,27 @@ Inertial parse_inertial(const DesignNode& b) {
   in.p_LLcm_L = length3(b, "com");
   const DesignNode I = b.child("inertia");
   I.expect_keys({"ixx", "iyy", "izz", "ixy", "ixz", "iyz"});
-  const double ixx = I.quantity("ixx", units::dim::inertia, Bound::any);
-  const double iyy = I.quantity("iyy", units::dim::inertia, Bound::any);
-  const double izz = I.quantity("izz", units::dim::inertia, Bound::any);
+  // Moments of inertia are >= 0 (each is an integral of a squared distance); products may
+  // have either sign.
+  const double ixx = I.quantity("ixx", units::dim::inertia, Bound::non_negative);
+  const double iyy = I.quantity("iyy", units::dim::inertia, Bound::non_negative);
+  const double izz = I.quantity("izz", units::dim::inertia, Bound::non_negative);
   const double ixy = I.quantity_or("ixy", units::dim::inertia, 0.0, Bound::any);
   const double ixz = I.quantity_or("ixz", units::dim::inertia, 0.0, Bound::any);
   const double iyz = I.quantity_or("iyz", units::dim::inertia, 0.0, Bound::any);
   in.I_LLcm_L << ixx, ixy, ixz, ixy, iyy, iyz, ixz, iyz, izz;
+  // A rigid body's principal moments are >= 0 and obey the triangle inequality
+  // I1 + I2 >= I3 (equality for a flat body).
+  const Eigen::Vector3d l = Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d>(in.I_LLcm_L).eigenvalues();  // ascending
+  const double tol = 1e-9 * std::max(1e-300, l.cwiseAbs().maxCoeff());
+  std::ostringstream moments;
+  moments.precision(4);
+  moments << l(0) << ", " << l(1) << ", " << l(2) << " kg*m^2";
+  if (l(0) < -tol)
+    I.fail("", "the tensor has a negative principal moment (" + moments.str() + "): no rigid body has it");
+  if (l(0) + l(1) < l(2) - 1e3 * tol)
+    I.fail("", "the principal moments " + moments.str() +
+                   " break the triangle inequality I1 + I2 >= I3: no rigid body has them");
   return in;
 }
 
@@ -261,6 +278,9 @@ TrajectoriesSpec parse_trajectories(const DesignNode& t, const RobotSpec& robot)
     const DesignNode z = t.child("zero_input");
     z.expect_keys({"duration", "paper"});
     s.zero_input_duration = z.quantity("duration", units::dim::time);
+    if (s.zero_input_duration > kMaxMotionDuration)
+      z.fail("duration", "more than the limit of " + std::to_string(static_cast<int>(kMaxMotionDuration)) +
+                             " s for a simulated motion");
     if (z.has("paper")) {
       const DesignNode p = z.child("paper");
       for (const auto& [name, node] : p.entries()) {
@@ -284,6 +304,9 @@ TrajectoriesSpec parse_trajectories(const DesignNode& t, const RobotSpec& robot)
     ts.name = tr.string("name");
     ts.description = tr.string_or("description", "");
     ts.duration = tr.quantity("duration", units::dim::time);
+    if (ts.duration > kMaxMotionDuration)
+      tr.fail("duration", "more than the limit of " + std::to_string(static_cast<int>(kMaxMotionDuration)) +
+                              " s for a simulated motion");
     const DesignNode js = tr.child("joints");
     for (const auto& [name, node] : js.entries()) {
       node.expect_keys({"offset", "amplitude", "period", "phase"});

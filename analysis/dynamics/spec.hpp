@@ -23,6 +23,11 @@
 
 namespace blue::dynamics {
 
+/// Longest simulated motion a design may state (trajectories' `duration`) [s]: BLUE's are
+/// 4-20 s; a longer one is refused at its design line (a 1e5 s motion at 1 kHz would record
+/// 1e8 rows of every joint's state).
+inline constexpr double kMaxMotionDuration = 600.0;
+
 
 /// One joint of `robot.joints`.
 struct JointSpec {

@@ -140,7 +140,11 @@ BodiesSpec parse_bodies(const DesignNode& node, const std::map<std::string, Mate
   BodiesSpec spec;
   spec.materials = materials;
   spec.weight_limit = node.optional_quantity("weight_limit", d::force);
-  spec.segments = static_cast<int>(node.integer_or("segments", 48, 8));
+  const long segments = node.integer_or("segments", 48, 8);
+  if (segments > kMaxBodySegments)  // checked before the cast to int
+    node.fail("segments", "more than the limit of " + std::to_string(kMaxBodySegments) +
+                              " segments per circle (a sphere of n segments has n^2 triangles)");
+  spec.segments = static_cast<int>(segments);
   std::string default_material;
   PrintSettings default_print;
   if (const auto def = node.optional_child("defaults")) {

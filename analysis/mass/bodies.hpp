@@ -59,6 +59,11 @@ struct Design;
 
 namespace blue::mass {
 
+/// Most segments per circle of a parametric solid (`bodies.segments`): 1024 gives a sphere
+/// of about a million triangles; more is refused at its design line (100000000 once asked
+/// for 6.8 GB).
+inline constexpr long kMaxBodySegments = 1024;
+
 /// A parametric solid (printed part or purchased shape). Lengths [m].
 struct SolidSpec {
   std::string shape;  ///< box | cylinder | tube | sphere | extrusion | point (purchased only)

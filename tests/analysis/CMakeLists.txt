@@ -1,5 +1,6 @@
 blue_add_test(NAME test_core
   SOURCES units.test.cpp check_result.test.cpp design/design.test.cpp design/expression.test.cpp design/sources.test.cpp
+          utf8.test.cpp file_guard.test.cpp output_folder.test.cpp design/hardening.test.cpp
   LIBS blue::analysis)
 # Capability folders register their own test executables.
 foreach(sub belt shaft stress mass dynamics loads identify)
