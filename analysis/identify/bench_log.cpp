@@ -7,7 +7,9 @@
 #include <sstream>
 
 #include "analysis/design/design_node.hpp"
+#include "analysis/file_guard.hpp"
 #include "analysis/input_error.hpp"
+#include "analysis/utf8.hpp"
 
 namespace blue::identify {
 
@@ -22,11 +24,17 @@ std::string trim(const std::string& s) {
   return s.substr(b, e - b + 1);
 }
 
+// A cell as a spreadsheet quotes it ("t_s", "1.5") is read without its double quotes.
+std::string unquote(const std::string& cell) {
+  if (cell.size() >= 2 && cell.front() == '"' && cell.back() == '"') return trim(cell.substr(1, cell.size() - 2));
+  return cell;
+}
+
 std::vector<std::string> split(const std::string& line) {
   std::vector<std::string> out;
   std::string cell;
   std::istringstream s(line);
-  while (std::getline(s, cell, ',')) out.push_back(trim(cell));
+  while (std::getline(s, cell, ',')) out.push_back(unquote(trim(cell)));
   if (!line.empty() && line.back() == ',') out.push_back("");
   return out;
 }
@@ -125,8 +133,12 @@ BenchLog parse_bench_log(std::istream& in, const std::string& file, const std::s
   int header_line = 0;
   while (std::getline(in, text)) {
     ++line_no;
+    // A byte-order mark (spreadsheets write one before UTF-8 text) is not part of the header.
+    if (line_no == 1 && text.compare(0, 3, "\xEF\xBB\xBF") == 0) text.erase(0, 3);
     const std::string t = trim(text);
     if (t.empty() || t[0] == '#') continue;
+    if (const std::size_t bad = first_invalid_utf8(t); bad != std::string::npos)
+      fail(file, line_no, "the header is not UTF-8 at " + byte_place(t, bad) + ": save the log as UTF-8 (or ASCII)");
     header = split(t);
     header_line = line_no;
     break;
@@ -207,6 +219,14 @@ BenchLog parse_bench_log(std::istream& in, const std::string& file, const std::s
         << log.line.back() << ", is at " << log.t.back() / cols[time_col].scale << ")";
       fail(file, line_no, m.str());
     }
+    if (log.t.size() >= kMaxBenchLogRows)
+      fail(file, line_no, "more than the limit of " + std::to_string(kMaxBenchLogRows) + " data rows for a bench log");
+    if (!log.t.empty() && tk - log.t.front() > kMaxBenchLogDuration) {
+      std::ostringstream m;
+      m << header[time_col] << " = " << cells[time_col] << ": the log would last " << tk - log.t.front()
+        << " s, more than the limit of " << kMaxBenchLogDuration << " s for a bench log (each fit simulates it many times)";
+      fail(file, line_no, m.str());
+    }
     log.line.push_back(line_no);
     log.t.push_back(tk);
     log.measured.push_back(parse_cell(cells[angle_col], file, line_no, header[angle_col]) * cols[angle_col].scale);
@@ -228,6 +248,9 @@ BenchLog parse_bench_log(std::istream& in, const std::string& file, const std::s
 
 BenchLog read_bench_log(const std::string& path, const std::string& joint,
                         const std::vector<std::string>& design_joints) {
+  // A folder, FIFO (no writer: a hang), device (/dev/zero: endless) or too large a file is
+  // refused before it is opened.
+  (void)require_input_file(path, "bench log", kMaxBenchLogBytes);
   std::ifstream in(path, std::ios::binary);
   if (!in) throw InputError(path + ": cannot open bench log");
   return parse_bench_log(in, path, joint, design_joints);

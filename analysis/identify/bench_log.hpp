@@ -18,11 +18,19 @@
 /// column of a joint the design does not have (with the nearest name), time that does not
 /// increase, a cell that is empty, not a number, NaN or infinite, a row with the wrong number
 /// of cells, fewer than 10 rows.
+#include <cstdint>
 #include <istream>
 #include <string>
 #include <vector>
 
 namespace blue::identify {
+
+/// Limits of a bench log, each refused with InputError naming it: the file's size (checked
+/// before it is opened), its data rows, and the time it spans (every fit simulates the whole
+/// log dozens of times; a bench test lasts seconds to minutes).
+inline constexpr std::uint64_t kMaxBenchLogBytes = 1ull << 30;  // 1 GiB
+inline constexpr std::size_t kMaxBenchLogRows = 10000000;
+inline constexpr double kMaxBenchLogDuration = 3600.0;  // [s]
 
 /// What drives the tested joint in the log.
 enum class BenchInput { voltage, reference };

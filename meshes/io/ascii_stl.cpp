@@ -150,7 +150,8 @@ MeshFile read_ascii_stl(const std::string& text, const std::string& name, Length
       for (int k = 0; k < 3; ++k)
         f[k] = weld.insert({detail::double_key(p[k][0]), detail::double_key(p[k][1]), detail::double_key(p[k][2])});
       tris.push_back(f);
-      if (tris.size() > 500000000u) tok.fail("more than 500 million facets");
+      if (tris.size() >= kMaxMeshTriangles)
+        tok.fail("more than the limit of " + std::to_string(kMaxMeshTriangles) + " facets for one mesh");
       // Stored normal vs the vertex order, as for binary STL.
       const double ux = p[1][0] - p[0][0], uy = p[1][1] - p[0][1], uz = p[1][2] - p[0][2];
       const double vx = p[2][0] - p[0][0], vy = p[2][1] - p[0][1], vz = p[2][2] - p[0][2];

@@ -15,7 +15,9 @@
 #include <functional>
 #include <sstream>
 
+#include "analysis/file_guard.hpp"
 #include "analysis/input_error.hpp"
+#include "analysis/resource_guard.hpp"
 #include "meshes/io/format_precheck.hpp"
 #include "meshes/io/reader_common.hpp"
 
@@ -166,7 +168,10 @@ MeshFile binary_stl(const char* header, std::uint64_t size, Block&& block, std::
     fail(name, m.str());
   }
   if (count == 0) fail(name, "binary STL with 0 triangles: nothing to read");
-  if (count > 500000000u) fail(name, "binary STL with " + std::to_string(count) + " triangles: more than the 500 million this reader accepts");
+  if (count > kMaxMeshTriangles)
+    fail(name, "binary STL with " + std::to_string(count) + " triangles: more than the limit of " +
+                   std::to_string(kMaxMeshTriangles) + " triangles for one mesh");
+  require_memory(160.0 * count, "reading the binary STL " + name + " (" + std::to_string(count) + " triangles)");
   info.header = printable(header, 80);
 
   // Read the triangles, welding bit-identical corners and comparing stored normals.
@@ -410,6 +415,9 @@ MeshFile read_mesh(const std::string& path, const ReadOptions& options) {
   static const char* known = ".stl, .obj, .ply, .off, .3mf";
   if (ext != ".stl" && ext != ".obj" && ext != ".ply" && ext != ".off" && ext != ".3mf")
     fail(path, "unknown mesh format '" + ext + "' (known: " + known + ")");
+  // Before anything is opened: a folder, FIFO (a hang), device or symbolic-link loop is named
+  // as such, and a file larger than kMaxMeshFileBytes is refused from its size, unread.
+  (void)require_input_file(path, "mesh file", kMaxMeshFileBytes);
   // A binary STL (its size is 84 + 50 x the count at byte 80) is read in blocks, not whole.
   if (ext == ".stl" && !options.assimp_for_binary_stl) {
     std::error_code ec;

@@ -54,6 +54,13 @@ const char* to_string(LengthUnit unit);
 /// "inch(es)", case-insensitive). Throws InputError "<where> = <text>: must be mm, m or in".
 LengthUnit parse_length_unit(const std::string& text, const std::string& where);
 
+/// Largest mesh file read (1 GiB): checked from the file's size before it is opened, so a
+/// 2 GB file is refused unread.
+inline constexpr std::uint64_t kMaxMeshFileBytes = 1ull << 30;
+/// Most triangles one mesh may have (10 million, about 1.6 GB once read and checked): a
+/// printed part of a small robot needs a few hundred thousand.
+inline constexpr std::size_t kMaxMeshTriangles = 10000000;
+
 /// Options of read_mesh().
 struct ReadOptions {
   /// Unit of the file's coordinates. Empty: millimetres, or the unit a 3MF file declares.

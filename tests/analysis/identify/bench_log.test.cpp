@@ -1,6 +1,10 @@
 // Tests of analysis/identify/bench_log.hpp: what a bench log reader accepts and refuses.
 #include <catch2/catch.hpp>
 
+#include <sys/stat.h>
+#include <unistd.h>
+
+#include <filesystem>
 #include <sstream>
 
 #include "analysis/identify/bench_log.hpp"
@@ -115,4 +119,46 @@ TEST_CASE("bench_log: too few rows, an empty file and a missing file are refused
                     Contains("/nonexistent/hip.csv: cannot open"));
   CHECK_THROWS_WITH(parse(with_line(good_log(), 1, "t_s,l_hip_flexion_deg,l_hip_flexion_V,t_ms")),
                     Contains("two time columns"));
+}
+
+TEST_CASE("bench_log: a header with a byte-order mark or quoted names is read, not 'missing column t_s'",
+          "[analysis][identify][hardening]") {
+  const BenchLog bom = parse("\xEF\xBB\xBF" + good_log());
+  CHECK(bom.rows() == 12);
+  const BenchLog quoted = parse(with_line(good_log(), 1, "\"t_s\",\"l_hip_flexion_deg\",\"l_hip_flexion_V\""));
+  CHECK(quoted.rows() == 12);
+  CHECK_THAT(quoted.t[11], WithinRel(0.055, 1e-12));
+}
+
+TEST_CASE("bench_log: a header byte that is not UTF-8 is refused with its place", "[analysis][identify][hardening]") {
+  CHECK_THROWS_WITH(parse(with_line(good_log(), 1, "t_s,l_hip_flexion_deg,l_hip_flexion_V,temp_\xB0" "C")),
+                    Contains("hip.csv:1: the header is not UTF-8 at line 1, column 44 (byte 0xB0)"));
+}
+
+TEST_CASE("bench_log: a log lasting more than an hour is refused naming the limit (a fit would not end)",
+          "[analysis][identify][hardening]") {
+  std::ostringstream s;
+  s << "t_s,l_hip_flexion_deg,l_hip_flexion_V\n";
+  for (int k = 0; k < 11; ++k) s << k * 1.6e5 << ',' << k << ",1\n";  // 1.6e6 s
+  CHECK_THROWS_WITH(parse(s.str()), Contains("hip.csv:3:") && Contains("more than the limit of 3600 s"));
+}
+
+TEST_CASE("bench_log: a folder, a FIFO with no writer, /dev/zero and a link loop are refused before opening",
+          "[analysis][identify][hardening]") {
+  namespace fs = std::filesystem;
+  const fs::path d = fs::temp_directory_path() / ("blue-bench-log-" + std::to_string(::getpid()));
+  fs::remove_all(d);
+  fs::create_directories(d);
+  REQUIRE(::mkfifo((d / "pipe.csv").c_str(), 0600) == 0);  // reading it would wait for a writer forever
+  fs::create_symlink(d / "b.csv", d / "a.csv");
+  fs::create_symlink(d / "a.csv", d / "b.csv");
+  CHECK_THROWS_WITH(read_bench_log((d / "pipe.csv").string(), "l_hip_flexion", kJoints),
+                    Contains("cannot open bench log: is a FIFO (named pipe)"));
+  CHECK_THROWS_WITH(read_bench_log(d.string(), "l_hip_flexion", kJoints),
+                    Contains("cannot open bench log: is a directory"));
+  CHECK_THROWS_WITH(read_bench_log("/dev/zero", "l_hip_flexion", kJoints),
+                    Contains("/dev/zero: cannot open bench log: is a character device"));
+  CHECK_THROWS_WITH(read_bench_log((d / "a.csv").string(), "l_hip_flexion", kJoints),
+                    Contains("cannot open bench log: symbolic link loop"));
+  fs::remove_all(d);
 }
