@@ -320,8 +320,20 @@ int planes_at(const Grid& g, int i, int j, int k) {
 
 }  // namespace
 
+void check_grid_size(int nelx, int nely, int nelz) {
+  const std::pair<const char*, int> sides[] = {{"nelx", nelx}, {"nely", nely}, {"nelz", nelz}};
+  for (const auto& [name, n] : sides)
+    require(n <= kMaxElementsPerSide, name, n, "",
+            "more than the limit of " + std::to_string(kMaxElementsPerSide) + " elements along one side of a grid");
+  const std::int64_t nodes = (std::int64_t{nelx} + 1) * (std::int64_t{nely} + 1) * (nelz > 0 ? std::int64_t{nelz} + 1 : 1);
+  const std::int64_t dofs = nodes * (nelz > 0 ? 3 : 2);
+  require(dofs < 2147483647, "grid dofs", static_cast<double>(dofs), "",
+          "must be < 2^31 (the solvers use 32-bit indices): use a coarser grid");
+}
+
 void validate(const Problem& p) {
   const Grid& g = p.grid;
+  check_grid_size(g.nelx, g.nely, g.nelz);
   if (g.mirrored()) {
     if (!g.is3d() && g.mirror[2]) throw InputError("symmetry plane z: a 2D grid has no z axis");
     require(g.nelx >= 1 && g.nely >= 1 && g.nelz >= 0, "symmetric half grid", g.nelx, "",

@@ -51,7 +51,8 @@ struct Grid {
   }
   /// Number of nodes.
   std::int64_t node_count() const {
-    return static_cast<std::int64_t>(nelx + 1) * (nely + 1) * (is3d() ? nelz + 1 : 1);
+    return (static_cast<std::int64_t>(nelx) + 1) * (static_cast<std::int64_t>(nely) + 1) *
+           (is3d() ? static_cast<std::int64_t>(nelz) + 1 : 1);
   }
   /// Number of degrees of freedom (dim per node).
   std::int64_t dof_count() const { return node_count() * dim(); }
@@ -203,6 +204,18 @@ struct Problem {
 /// selection that lies (partly) outside the domain or selects nothing, a 3D-only shape on a 2D
 /// grid. Also refuses grids with more than 2^31 - 1 dofs.
 void validate(const Problem& problem);
+
+/// Most elements along one side of a grid: far beyond any grid one machine solves (16M
+/// elements are 256^3), and small enough that every count, product and index below stays in
+/// 64-bit integers without overflow.
+inline constexpr int kMaxElementsPerSide = 100000;
+
+/// Throws InputError naming the side and kMaxElementsPerSide when nelx, nely or nelz is above
+/// it, and naming 2^31 when the grid's degrees of freedom (computed in 64-bit integers, after
+/// the sides are checked) would overflow the solvers' 32-bit indices. Called by every problem
+/// builder and by validate() before any other product of the counts (`--nelx 2147483647`
+/// once wrapped to a negative node count and skipped the memory guard).
+void check_grid_size(int nelx, int nely, int nelz);
 
 /// Node numbers selected by `selection` (sorted, unique). Throws InputError if none.
 std::vector<std::int64_t> select_nodes(const Grid& grid, const NodeSelection& selection);

@@ -1,4 +1,5 @@
 #include "topopt/output/history_writer.hpp"
+#include "analysis/json_text.hpp"
 
 #include <cmath>
 #include <cstdio>
@@ -23,7 +24,7 @@ void write_history_csv(const std::filesystem::path& path, const SimpResult& r) {
 }
 
 void write_result_json(const std::filesystem::path& path, const SimpResult& r) {
-  write_text_atomically(path, to_json(r).dump(2) + "\n");
+  write_text_atomically(path, json_text(to_json(r)) + "\n");
 }
 
 }  // namespace blue::topopt

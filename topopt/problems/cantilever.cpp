@@ -13,6 +13,7 @@ SimpOptions top3d_simp_options(int max_iterations) {
 }
 
 Problem cantilever_problem(int nelx, int nely, int nelz) {
+  check_grid_size(nelx, nely, nelz);
   Problem p;
   p.name = "cantilever";
   p.grid = Grid{nelx, nely, nelz, 1.0};

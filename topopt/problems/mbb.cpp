@@ -3,6 +3,7 @@
 namespace blue::topopt {
 
 Problem mbb_problem(int nelx, int nely) {
+  check_grid_size(nelx, nely, 0);
   Problem p;
   p.name = "mbb";
   p.grid = Grid{nelx, nely, 0, 1.0};

@@ -40,6 +40,7 @@ std::string fmt(const char* f, double a, double b = 0, double c = 0) {
 }  // namespace
 
 Problem shin_problem(const analysis::ShinSpec& s, bool three_d, int nelx) {
+  check_grid_size(nelx, 0, 0);
   Problem p;
   p.name = "shin";
   double h = three_d ? s.element_size_3d : s.element_size;
