@@ -1,5 +1,7 @@
 // Terminal table, report.html, report.md and the folder writer: see render.hpp.
 #include "reports/render.hpp"
+#include "analysis/json_text.hpp"
+#include "analysis/utf8.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -746,10 +748,37 @@ namespace {
 
 std::string md(const std::string& s) { return escape_markdown(s); }
 
+// The longest run of backticks in `s`.
+std::size_t longest_backtick_run(const std::string& s) {
+  std::size_t best = 0, run = 0;
+  for (char c : s) {
+    run = c == '`' ? run + 1 : 0;
+    best = std::max(best, run);
+  }
+  return best;
+}
+
+// A code fence for `content`: longer than any run of backticks in it (CommonMark closes a
+// fence only with a run at least as long), and at least `min` backticks.
+std::string md_fence(const std::string& content, std::size_t min = 3) {
+  return std::string(std::max(min, longest_backtick_run(content) + 1), '`');
+}
+
+// `s` as an inline code span that its own backticks cannot close (CommonMark: the span's
+// delimiters are longer than any run inside; a space pads content that starts or ends with
+// one). Line breaks become spaces: a span is one line.
+std::string md_code(std::string s) {
+  for (char& c : s)
+    if (c == '\n' || c == '\r') c = ' ';
+  const std::string fence(longest_backtick_run(s) + 1, '`');
+  const bool pad = !s.empty() && (s.front() == '`' || s.back() == '`');
+  return fence + (pad ? " " : "") + s + (pad ? " " : "") + fence;
+}
+
 void md_card(std::ostringstream& o, const Check& c) {
   o << "#### `" << c.id << "` " << md(c.title) << " — " << verdict_word(c.verdict) << "\n\n";
   if (!c.basis.empty()) o << "Basis: " << md(c.basis) << "\n\n";
-  if (!c.equation.empty()) o << "```\n" << c.equation << "\n```\n\n";
+  if (!c.equation.empty()) o << md_fence(c.equation) << "\n" << c.equation << "\n" << md_fence(c.equation) << "\n\n";
   if (!c.inputs.empty()) {
     o << "| Input | Value | Unit | Source |\n|---|--:|---|---|\n";
     for (std::size_t i = 0; i < c.inputs.size(); ++i) {
@@ -802,7 +831,8 @@ void md_matrix(std::ostringstream& o, const CheckMatrix& m) {
     const Check& first = *rows.front().second;
     o << "#### `" << m.columns[j] << "` " << md(criterion_title(first, rows.front().first)) << "\n\n";
     if (!first.basis.empty()) o << "Basis: " << md(first.basis) << "\n\n";
-    if (!first.equation.empty()) o << "```\n" << first.equation << "\n```\n\n";
+    if (!first.equation.empty())
+      o << md_fence(first.equation) << "\n" << first.equation << "\n" << md_fence(first.equation) << "\n\n";
     std::vector<std::string> names;
     for (const auto& [e, c] : rows)
       for (const Quantity& q : c->inputs)
@@ -841,7 +871,7 @@ std::string markdown_report(const Results& r, const std::vector<Figure>& figs, c
   std::ostringstream o;
   o << "# Design review: " << md(name) << " — " << verdict_word(r.verdict()) << "\n\n";
   o << counts_text(r) << (causes_text(r).empty() ? std::string() : "; " + causes_text(r))
-    << (with_paper ? "; " + std::to_string(dis.size()) + " differ from the paper" : std::string()) << ". Design file `" << r.provenance.design_file << "`, SHA-256 `"
+    << (with_paper ? "; " + std::to_string(dis.size()) + " differ from the paper" : std::string()) << ". Design file " << md_code(r.provenance.design_file) << ", SHA-256 `"
     << r.provenance.design_sha256 << "`.\n\n" << md(review_fields_text(r.provenance)) << "\n\n";
 
   // Failures first: every failing, invalid and warning check by subsystem, worst first.
@@ -927,7 +957,7 @@ std::string markdown_report(const Results& r, const std::vector<Figure>& figs, c
           ++inert;
           continue;
         }
-        o << "| `" << x.source.path << "` | " << x.source.line << " | " << md(x.source.value) << " | "
+        o << "| " << md_code(x.source.path) << " | " << x.source.line << " | " << md(x.source.value) << " | "
           << format_number(x.influence, 3) << (x.flips_verdict ? " ⚠" : "") << " | " << md(moves_text(x)) << " |\n";
       }
       o << "\n";
@@ -968,9 +998,12 @@ std::string markdown_report(const Results& r, const std::vector<Figure>& figs, c
   for (const StageRecord& s : r.stages)
     o << "| `" << s.key << "` | " << md(s.title) << " | " << to_string(s.status) << " | " << s.check_ids.size()
       << " | " << md(s.detail) << " |\n";
-  o << "\n## Inputs\n\nThe design file exactly as checked:\n\n````yaml\n" << r.design_text;
+  // The fence is longer than any backtick run of the design text: a design name such as
+  // "````" cannot close it and let the raw HTML after it render.
+  const std::string fence = md_fence(r.design_text, 4);
+  o << "\n## Inputs\n\nThe design file exactly as checked:\n\n" << fence << "yaml\n" << r.design_text;
   if (!r.design_text.empty() && r.design_text.back() != '\n') o << '\n';
-  o << "````\n\n";
+  o << fence << "\n\n";
 
   o << "## Provenance\n\n"
     << "- Tool: blue " << md(r.provenance.tool_version) << "\n"
@@ -978,7 +1011,7 @@ std::string markdown_report(const Results& r, const std::vector<Figure>& figs, c
     << "- Build: " << md(build_state_text(r.provenance)) << "\n"
     << "- Review: " << md(review_fields_text(r.provenance)) << "\n"
     << "- results.json schema: " << kResultsSchemaVersion << "\n"
-    << "- Design: " << md(name) << " (`" << r.provenance.design_file << "`)\n"
+    << "- Design: " << md(name) << " (" << md_code(r.provenance.design_file) << ")\n"
     << "- Design SHA-256: `" << r.provenance.design_sha256 << "`\n"
     << "- Machine: " << md(r.provenance.machine) << "\n"
     << "- Options: " << md(options_text(r)) << "\n\n"
@@ -994,15 +1027,16 @@ std::vector<std::string> write_report_folder(const Results& r, const std::filesy
   const std::vector<Figure> figs = figures(r);
   const std::vector<Table> tabs = tables(r);
   std::vector<std::pair<std::string, std::string>> files;
-  files.emplace_back("results.json", to_json(r).dump(2) + "\n");
+  files.emplace_back("results.json", json_text(to_json(r)) + "\n");
   for (const Figure& f : figs) files.emplace_back(f.id + ".svg", "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n" + f.svg);
   files.emplace_back("report.md", markdown_report(r, figs, tabs));
   files.emplace_back("report.html", html_report(r, figs, tabs));
-  // 2) Then write each file atomically (temporary file + rename).
+  // 2) Then write each file atomically (temporary file + rename), as valid UTF-8: a path or a
+  //    `--set` value with a stray byte shows U+FFFD, never breaks the page.
   require_writable_dir(dir, "--out", /*create=*/true);
   std::vector<std::string> names;
   for (const auto& [name, text] : files) {
-    write_text_atomically(dir / name, text);
+    write_text_atomically(dir / name, valid_utf8(text));
     names.push_back(name);
   }
   return names;

@@ -139,6 +139,29 @@ TEST_CASE("html_report: a design named <script>alert(1)</script> shows as text",
   CHECK(body.find("&lt;script&gt;alert(1)&lt;/script&gt;") != std::string::npos);
 }
 
+TEST_CASE("markdown_report: a design text with a line of backticks cannot close the design file's code fence",
+          "[reports][markdown][escaping][hardening]") {
+  // A design name that holds a line of six backticks, then raw HTML: with a fixed four-backtick
+  // fence the HTML would render outside the code block.
+  Results r = sample("evil");
+  r.design_text = "design:\n  name: |\n    x\n    ``````\n    <img src=x onerror=alert(1)>\n";
+  r.provenance.design_file = "we`ird``.yaml";
+  const std::string md = markdown_report(r, figures(r), tables(r));
+  const std::size_t open = md.find("The design file exactly as checked:\n\n");
+  REQUIRE(open != std::string::npos);
+  const std::size_t fence_start = md.find('`', open);
+  std::size_t fence_len = 0;
+  while (md[fence_start + fence_len] == '`') ++fence_len;
+  CHECK(fence_len == 7);  // one more than the longest run (6) in the content
+  const std::string fence(fence_len, '`');
+  const std::size_t body = md.find('\n', fence_start) + 1;
+  CHECK(md.compare(body, r.design_text.size(), r.design_text) == 0);
+  // The first line that closes the fence is the one right after the design text.
+  CHECK(md.find("\n" + fence + "\n", body) == body + r.design_text.size() - 1);
+  // The file name in an inline code span longer than its own backtick runs.
+  CHECK(md.find("```we`ird``.yaml```") != std::string::npos);
+}
+
 TEST_CASE("html_report: self-contained page with summary, badges, the flagged paper value and "
           "provenance", "[reports][html]") {
   const Results r = sample();
