@@ -89,6 +89,16 @@ TEST_CASE("fuzz replay: mesh reader (all formats) accepts or refuses every corpu
   CHECK(replay("mesh", shared_meshes()) > 0);
 }
 
+TEST_CASE("fuzz replay: expression parser accepts or refuses every corpus and crash input with InputError",
+          "[tools][fuzz][regression]") {
+  CHECK(replay("expression") > 0);
+}
+
+TEST_CASE("fuzz replay: bench-log reader accepts or refuses every corpus and crash input with InputError",
+          "[tools][fuzz][regression]") {
+  CHECK(replay("bench_log") > 0);
+}
+
 TEST_CASE("fuzz replay: the harness reports a non-InputError failure", "[tools][fuzz]") {
   // The entry points must let anything but InputError escape, or the fuzzers could not find it.
   CHECK_THROWS_AS(blue::fuzz::fuzz_violation("test"), std::logic_error);

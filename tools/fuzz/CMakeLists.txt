@@ -4,7 +4,7 @@ add_library(blue_fuzz_entry STATIC fuzz_entry_points.cpp)
 target_include_directories(blue_fuzz_entry PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(blue_fuzz_entry PUBLIC blue::analysis blue::meshes)
 
-set(BLUE_FUZZ_TARGETS units design stl_binary stl_ascii mesh)
+set(BLUE_FUZZ_TARGETS units design stl_binary stl_ascii mesh expression bench_log)
 foreach(t IN LISTS BLUE_FUZZ_TARGETS)
   add_executable(fuzz_${t} fuzz_${t}.cpp)
   target_link_libraries(fuzz_${t} PRIVATE blue_fuzz_entry)

@@ -6,9 +6,12 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <sstream>
 #include <stdexcept>
 
 #include "analysis/design/design.hpp"
+#include "analysis/design/expression.hpp"
+#include "analysis/identify/bench_log.hpp"
 #include "analysis/input_error.hpp"
 #include "analysis/units.hpp"
 #include "meshes/io/read_mesh.hpp"
@@ -122,12 +125,55 @@ void mesh_input(std::string_view bytes) {
   read_as(bytes, ext, "read_mesh");
 }
 
+void expression_input(std::string_view bytes) {
+  if (bytes.size() > 2 * design::kMaxExpressionLength) return;  // the limit itself is exercised below this
+  static const design::Symbols symbols = [] {
+    design::Symbols s;
+    s["femur"] = units::parse("0.20 m");
+    s["shin"] = units::parse("0.20 m");
+    s["foot_length"] = units::parse("70 mm");
+    s["hip_mass"] = units::parse("0.3 kg");
+    s["dt"] = units::parse("1 ms");
+    return s;
+  }();
+  (void)design::mentions_symbol(bytes, symbols);
+  try {
+    const units::Quantity q = design::evaluate_expression(bytes, symbols);
+    if (!std::isfinite(q.si)) fuzz_violation("evaluate_expression accepted a non-finite result");
+  } catch (const InputError&) {
+  }
+}
+
+void bench_log_input(std::string_view bytes) {
+  if (bytes.size() > 1 << 20) return;
+  static const std::vector<std::string> joints = {"r_hip_abduction", "r_hip_flexion", "r_knee",
+                                                  "l_hip_abduction", "l_hip_flexion", "l_knee"};
+  std::istringstream in{std::string(bytes)};
+  try {
+    const identify::BenchLog log = identify::parse_bench_log(in, "fuzz.csv", "l_hip_flexion", joints);
+    const std::size_t n = log.t.size();
+    if (n < 10) fuzz_violation("parse_bench_log accepted fewer than 10 rows");
+    if (log.measured.size() != n || log.line.size() != n) fuzz_violation("parse_bench_log: column lengths differ");
+    if (log.voltage.size() != n && log.reference.size() != n) fuzz_violation("parse_bench_log: no input column of n rows");
+    for (std::size_t k = 0; k < n; ++k) {
+      if (!std::isfinite(log.t[k]) || !std::isfinite(log.measured[k])) fuzz_violation("parse_bench_log accepted a non-finite value");
+      if (k > 0 && !(log.t[k] > log.t[k - 1])) fuzz_violation("parse_bench_log accepted a time that does not increase");
+    }
+    if (log.duration() > identify::kMaxBenchLogDuration) fuzz_violation("parse_bench_log accepted a log beyond the duration limit");
+    for (const identify::AngleColumn& c : log.other)
+      if (c.q.size() != n) fuzz_violation("parse_bench_log: another joint's column has a different length");
+  } catch (const InputError&) {
+  }
+}
+
 const std::vector<Target>& targets() {
   static const std::vector<Target> t = {{"units", units_input},
                                         {"design", design_input},
                                         {"stl_binary", binary_stl_input},
                                         {"stl_ascii", ascii_stl_input},
-                                        {"mesh", mesh_input}};
+                                        {"mesh", mesh_input},
+                                        {"expression", expression_input},
+                                        {"bench_log", bench_log_input}};
   return t;
 }
 

@@ -35,8 +35,18 @@ void ascii_stl_input(std::string_view bytes);
 /// "solid" or a binary STL size -> .stl, anything else -> .obj.
 void mesh_input(std::string_view bytes);
 
-/// The names of the targets ("units", "design", "stl_binary", "stl_ascii", "mesh") and their
-/// entry points, in that order.
+/// blue::design::evaluate_expression on the input as an expression over a fixed set of design
+/// dimensions (femur, shin, foot_length as lengths, hip_mass as a mass, dt as a time), and
+/// mentions_symbol. Promise: an accepted result is finite.
+void expression_input(std::string_view bytes);
+
+/// blue::identify::parse_bench_log on the input as a bench log of joint l_hip_flexion of BLUE's
+/// six joints. Promises on an accepted log: at least 10 rows, strictly increasing finite times
+/// within the duration limit, and every column as long as the time column and finite.
+void bench_log_input(std::string_view bytes);
+
+/// The names of the targets ("units", "design", "stl_binary", "stl_ascii", "mesh",
+/// "expression", "bench_log") and their entry points, in that order.
 struct Target {
   const char* name;
   void (*run)(std::string_view);

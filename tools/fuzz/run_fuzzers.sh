@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # Runs one libFuzzer target (or all) for a given time: tools/fuzz/run_fuzzers.sh TARGET SECONDS
-#   TARGET   units | design | stl_binary | stl_ascii | mesh | all   (all: SECONDS each)
+#   TARGET   units | design | stl_binary | stl_ascii | mesh | expression | bench_log | all   (all: SECONDS each)
 #   SECONDS  wall time per target
 # Builds the fuzzers first (clang, -DBLUE_FUZZ=ON) in $BLUE_FUZZ_BUILD (default <repo>/build-fuzz),
 # unless BLUE_FUZZ_NO_BUILD=1.
@@ -15,9 +15,9 @@ here="$(cd "$(dirname "$0")" && pwd)"
 repo="$(cd "$here/../.." && pwd)"
 build="${BLUE_FUZZ_BUILD:-$repo/build-fuzz}"
 shared="${BLUE_SHARED_DIR:-$repo/../shared}"
-all_targets=(units design stl_binary stl_ascii mesh)
+all_targets=(units design stl_binary stl_ascii mesh expression bench_log)
 
-usage() { echo "usage: $0 {units|design|stl_binary|stl_ascii|mesh|all} SECONDS" >&2; exit 2; }
+usage() { echo "usage: $0 {units|design|stl_binary|stl_ascii|mesh|expression|bench_log|all} SECONDS" >&2; exit 2; }
 [[ $# -eq 2 ]] || usage
 target="$1"; seconds="$2"
 [[ "$seconds" =~ ^[0-9]+$ && "$seconds" -gt 0 ]] || usage
@@ -49,7 +49,7 @@ for t in "${targets[@]}"; do
   mkdir -p "$work" "$art"
   dirs=("$work" "$here/corpus/$t")
   case "$t" in stl_*|mesh) [[ -d "$shared/testdata/meshes" ]] && dirs+=("$shared/testdata/meshes") ;; esac
-  case "$t" in units) max_len=256 ;; design) max_len=16384 ;; *) max_len=8192 ;; esac
+  case "$t" in units) max_len=256 ;; design) max_len=16384 ;; bench_log) max_len=16384 ;; *) max_len=8192 ;; esac
   log="$build/fuzz-logs/$t-$(date +%Y%m%d-%H%M%S).log"
   before=$(find "$art" -type f | wc -l)
   marker="$build/fuzz-logs/.start-$t"; touch "$marker"
