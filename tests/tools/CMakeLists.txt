@@ -49,3 +49,17 @@ blue_add_test(NAME test_tools_sizing
   SOURCES sizing/search.test.cpp
   LIBS blue_cli)
 target_compile_definitions(test_tools_sizing PRIVATE BLUE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+
+# The kill test's rename-slowing shim (LD_PRELOAD): every rename sleeps BLUE_SLOW_RENAME_MS ms.
+add_library(blue_slow_rename MODULE slow_rename.cpp)
+target_link_libraries(blue_slow_rename PRIVATE ${CMAKE_DL_LIBS})
+target_compile_definitions(test_tools_kill PRIVATE BLUE_SLOW_RENAME_SO="$<TARGET_FILE:blue_slow_rename>")
+add_dependencies(test_tools_kill blue_slow_rename)
+
+# The built `blue` against hostile input: special files, deep expressions, bytes that are not
+# UTF-8, unguarded sizes, exit codes, rank 0 under mpirun, hangs (every input made in the test).
+blue_add_test(NAME test_tools_hardening
+  SOURCES hardening.test.cpp
+  LIBS blue::analysis nlohmann_json::nlohmann_json)
+target_compile_definitions(test_tools_hardening PRIVATE BLUE_EXE="$<TARGET_FILE:blue>")
+add_dependencies(test_tools_hardening blue)

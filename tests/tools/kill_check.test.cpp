@@ -20,6 +20,7 @@
 #include <fstream>
 #include <map>
 #include <random>
+#include <set>
 #include <sstream>
 #include <string>
 #include <thread>
@@ -46,6 +47,26 @@ pid_t spawn_check(const fs::path& out) {
     ::dup2(devnull, 2);
     const std::string dir = out.string();
     ::execl(BLUE_EXE, BLUE_EXE, "check", "--out", dir.c_str(), "--quiet", static_cast<char*>(nullptr));
+    ::_exit(127);
+  }
+  return pid;
+}
+
+// `blue check --out DIR --set design.revision=REVISION` with every rename slowed by `slow_ms`
+// (LD_PRELOAD of the slow_rename shim, BLUE_SLOW_RENAME_SO).
+pid_t spawn_check_slowed(const fs::path& out, const std::string& revision, int slow_ms) {
+  const pid_t pid = ::fork();
+  if (pid == 0) {
+    const int devnull = ::open("/dev/null", O_RDWR);
+    ::dup2(devnull, 0);
+    ::dup2(devnull, 1);
+    ::dup2(devnull, 2);
+    ::setenv("LD_PRELOAD", BLUE_SLOW_RENAME_SO, 1);
+    ::setenv("BLUE_SLOW_RENAME_MS", std::to_string(slow_ms).c_str(), 1);
+    const std::string dir = out.string();
+    const std::string set = "design.revision=" + revision;
+    ::execl(BLUE_EXE, BLUE_EXE, "check", "--out", dir.c_str(), "--quiet", "--set", set.c_str(),
+            static_cast<char*>(nullptr));
     ::_exit(127);
   }
   return pid;
@@ -222,5 +243,142 @@ TEST_CASE("blue check --out: SIGKILL at random moments leaves every file absent 
   }
   INFO("killed mid-run " << killed_mid_run << " of " << kills << "; leftover .tmp- files " << leftover_temps);
   CHECK(killed_mid_run > 0);
+  fs::remove_all(root);
+}
+
+namespace {
+
+// The review revision a report file states ("" when the file does not state one): the
+// files that carry it tell which run wrote them.
+std::string revision_in(const std::string& name, const std::string& bytes) {
+  if (name == "results.json") {
+    const nlohmann::json j = nlohmann::json::parse(bytes, nullptr, false);
+    if (j.is_discarded()) return "(unparsable)";
+    const nlohmann::json* p = j.contains("design") ? &j["design"] : nullptr;
+    return p && p->contains("revision") && (*p)["revision"].is_string() ? (*p)["revision"].get<std::string>() : "";
+  }
+  for (const char* rev : {"OLD-SET", "NEW-SET"})
+    if ((name == "report.md" || name == "report.html") && bytes.find(rev) != std::string::npos) return rev;
+  return "";
+}
+
+int wait_for(pid_t pid) {
+  int st = 0;
+  ::waitpid(pid, &st, 0);
+  return WIFEXITED(st) ? WEXITSTATUS(st) : -1;
+}
+
+}  // namespace
+
+TEST_CASE("blue check --out with slowed renames: a kill leaves the old complete set or the new one, never a mix",
+          "[tools][hardening][kill]") {
+  // Every rename of the run sleeps 150 ms (LD_PRELOAD shim), so a run spends seconds renaming:
+  // a writer that renamed file by file into the folder would, killed there, leave the new
+  // results.json beside the old report.html. The old set states revision OLD-SET, the
+  // killed runs NEW-SET. After each kill the folder must hold exactly the old set or exactly
+  // the new set (same names as a complete run, every file valid, one revision), no temporary
+  // file inside it, and the next run must remove what the killed one left beside it.
+  const fs::path root = fs::temp_directory_path() / ("blue_kill_slow_" + std::to_string(::getpid()));
+  fs::remove_all(root);
+  fs::create_directories(root);
+  constexpr int slow_ms = 150;
+
+  // The old set, complete, and the moments of a slowed run (first change beside or in the folder, end).
+  const fs::path old_set = root / "old";
+  const auto t0 = Clock::now();
+  const pid_t ref = spawn_check_slowed(old_set, "OLD-SET", slow_ms);
+  const std::vector<std::string> root_before = names_in(root);
+  double first_change = -1;
+  int status = 0;
+  for (;;) {
+    const pid_t w = ::waitpid(ref, &status, WNOHANG);
+    const double t = std::chrono::duration<double>(Clock::now() - t0).count();
+    if (first_change < 0 && names_in(root) != root_before) first_change = t;
+    if (w == ref) break;
+    if (t > 900) {
+      ::kill(ref, SIGKILL);
+      ::waitpid(ref, &status, 0);
+      FAIL("slowed blue check --out did not finish within 900 s");
+    }
+    std::this_thread::sleep_for(std::chrono::milliseconds(2));
+  }
+  const double total = std::chrono::duration<double>(Clock::now() - t0).count();
+  const int code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  REQUIRE((code == 0 || code == 1));
+  const auto old_files = files_of(old_set);
+  REQUIRE(old_files.size() > 3);
+  REQUIRE(revision_in("results.json", old_files.at("results.json")) == "OLD-SET");
+  if (first_change < 0) first_change = 0;
+  const double window = std::max(0.01, total - first_change);
+
+  int kills = 4;
+  if (const char* e = std::getenv("BLUE_KILL_TEST_COUNT")) kills = std::max(1, std::atoi(e));
+  std::mt19937 rng(20261224u);
+  int killed = 0, saw_old = 0, saw_new = 0;
+  for (int k = 0; k < kills; ++k) {
+    const bool prepopulated = k % 4 != 3;  // mostly over an old set: where a mix could happen
+    const fs::path dir = root / ("slow" + std::to_string(k));
+    if (prepopulated) fs::copy(old_set, dir, fs::copy_options::recursive);
+    // Kill at a seeded moment of the write window: from the first change beside the folder to the end.
+    const double at = first_change + std::uniform_real_distribution<double>(0.0, 1.0)(rng) * window;
+    const auto start = Clock::now();
+    const pid_t p = spawn_check_slowed(dir, "NEW-SET", slow_ms);
+    bool exited = false;
+    for (;;) {
+      int st = 0;
+      if (::waitpid(p, &st, WNOHANG) == p) {
+        exited = true;
+        break;
+      }
+      if (std::chrono::duration<double>(Clock::now() - start).count() >= at) break;
+      std::this_thread::sleep_for(std::chrono::milliseconds(1));
+    }
+    if (!exited) {
+      ::kill(p, SIGKILL);
+      ::waitpid(p, nullptr, 0);
+      ++killed;
+    }
+    INFO("kill " << k << " at " << at << " s of a " << total << " s run ("
+                 << (prepopulated ? "over the old set" : "fresh folder") << ")");
+    const auto now = files_of(dir);
+    if (!prepopulated && now.empty()) continue;  // the new set not swapped in yet: no folder, fine
+    // Exactly the names of a complete set, every file valid, no temporary inside the folder.
+    std::vector<std::string> names, want;
+    for (const auto& [n, b] : now) names.push_back(n);
+    for (const auto& [n, b] : old_files) want.push_back(n);
+    CHECK(names == want);
+    std::set<std::string> revisions;
+    for (const auto& [name, bytes] : now) {
+      INFO("file " << name);
+      CHECK(fs::path(name).filename().string().rfind(".tmp-", 0) != 0);
+      CHECK(invalid_reason(name, bytes).empty());
+      const std::string rev = revision_in(name, bytes);
+      if (!rev.empty()) revisions.insert(rev);
+    }
+    INFO("revisions found in results.json, report.md, report.html");
+    REQUIRE(revisions.size() == 1);  // one run's set, never a mix
+    if (*revisions.begin() == "OLD-SET") {
+      ++saw_old;
+      for (const auto& [name, bytes] : now) {
+        INFO("old-set file " << name);
+        CHECK(bytes == old_files.at(name));  // the old set untouched
+      }
+    } else {
+      CHECK(*revisions.begin() == "NEW-SET");
+      ++saw_new;
+    }
+  }
+  INFO("killed " << killed << " of " << kills << "; old set " << saw_old << ", new set " << saw_new);
+  CHECK(killed > 0);
+
+  // What killed runs left beside their folders (staging folders) is removed by the next run.
+  const fs::path again = root / "slow0";
+  REQUIRE(wait_for(spawn_check_slowed(again, "NEW-SET", 0)) <= 1);
+  for (const std::string& n : names_in(root)) {
+    INFO("left beside the folders: " << n);
+    CHECK(n.find(".slow0.blue-tmp-") == std::string::npos);
+  }
+  for (const std::string& n : names_in(again)) CHECK(n.rfind(".tmp-", 0) != 0);
+  CHECK(revision_in("results.json", files_of(again).at("results.json")) == "NEW-SET");
   fs::remove_all(root);
 }

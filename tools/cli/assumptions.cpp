@@ -8,7 +8,9 @@
 
 #include <fmt/format.h>
 
+#include "analysis/design/design_node.hpp"
 #include "analysis/input_error.hpp"
+#include "analysis/utf8.hpp"
 #include "reports/review.hpp"
 #include "tools/cli/cli.hpp"
 
@@ -50,12 +52,42 @@ bool perturbable(const design::ValueSource& v) {
 
 }  // namespace
 
+void check_register_options(const design::Design& design, const RegisterOptions& options) {
+  // A step that is not a finite percentage in (0, 50 %] is bad input (a NaN step would
+  // otherwise fail every perturbed run as a computation).
+  if (!(std::isfinite(options.step) && options.step > 0 && options.step <= 0.5))
+    throw InputError("--assumption-step = " + std::to_string(100 * options.step) +
+                     " %: must be a finite number in (0, 50] %");
+  const std::vector<design::ValueSource> values = design::design_sources(design.text, design.source_file);
+  // Every --assumptions-under path must name a part of the design that holds an assumed value:
+  // a misspelled one would silently move nothing.
+  for (const std::string& p : options.only_under) {
+    const auto under = [&](const design::ValueSource& v) { return v.path.rfind(p, 0) == 0; };
+    if (std::none_of(values.begin(), values.end(), under)) {
+      std::vector<std::string> prefixes;  // every section path of the design's values
+      for (const design::ValueSource& v : values)
+        for (std::size_t k = 0; k <= v.path.size(); ++k)
+          if (k == v.path.size() || v.path[k] == '.' || v.path[k] == '[') prefixes.push_back(v.path.substr(0, k));
+      const std::string hint = design::nearest(p, prefixes);
+      throw InputError("--assumptions-under " + printable_text(p) + ": no value of the design lies under this path" +
+                       (hint.empty() ? std::string() : "; did you mean '" + hint + "'?") +
+                       " (paths as in --set, e.g. transmission or robot.dimensions)");
+    }
+    if (std::none_of(values.begin(), values.end(),
+                     [&](const design::ValueSource& v) { return under(v) && perturbable(v); }))
+      throw InputError("--assumptions-under " + printable_text(p) +
+                       ": no value under this path is marked `# assumed:` (its values come from the paper, a "
+                       "datasheet or a standard), so there is nothing to move");
+  }
+}
+
 reports::AssumptionRegister build_assumption_register(const design::Design& design, const reports::Results& base,
                                                       const PipelineOptions& pipeline, const RegisterOptions& options) {
   const auto t0 = std::chrono::steady_clock::now();
   reports::AssumptionRegister reg;
   reg.step = options.step;
   reg.values = design::design_sources(design.text, design.source_file);
+  check_register_options(design, options);
   std::vector<const design::ValueSource*> todo;
   for (const design::ValueSource& v : reg.values) {
     if (!perturbable(v)) continue;

@@ -17,6 +17,12 @@ struct RegisterOptions {
   std::vector<std::string> only_under;
 };
 
+/// Throws InputError (exit 2) for options that would make the register meaningless: a step that
+/// is not a finite number in (0, 50 %], an `only_under` path under which the design has no value
+/// (with the nearest section path as a hint) or no assumed value. Called before the pipeline
+/// runs, and again by build_assumption_register.
+void check_register_options(const design::Design& design, const RegisterOptions& options);
+
 /// Builds the register for `design`, whose unperturbed run is `base` (run with `pipeline`).
 /// A value that cannot be moved (the design refuses +step and -step, e.g. a fraction at its
 /// bound) is listed with the reason; a perturbed run that fails computing is recorded the same

@@ -1,10 +1,13 @@
 #include "tools/cli/cli.hpp"
+#include "analysis/json_text.hpp"
 
 #include <cmath>
+#include <cstdlib>
 #include <cstring>
 #include <iostream>
 
 #include "analysis/design/design_node.hpp"
+#include "analysis/file_guard.hpp"
 #include "analysis/input_error.hpp"
 
 namespace blue::cli {
@@ -69,16 +72,36 @@ void check_subcommand_names(CLI::App& app, int argc, const char* const* argv) {
 // always gets JSON: {"error": {"kind": ..., "message": ..., "exit_code": ...}}.
 int fail(bool json, const char* kind, int exit_code, const std::string& message,
          const std::string& stderr_prefix, const std::string& suggestion = "") {
+  // Under mpirun every rank fails the same way: rank 0 alone reports it (one message, one
+  // JSON document on stdout); the others only exit with the code.
+  if (mpi_rank_from_environment() != 0) return exit_code;
   if (!stderr_prefix.empty()) std::cerr << stderr_prefix << message << std::endl;
   if (json) {
     nlohmann::json e = {{"kind", kind}, {"message", message}, {"exit_code", exit_code}};
     if (!suggestion.empty()) e["did_you_mean"] = suggestion;
-    std::cout << nlohmann::json{{"error", e}}.dump(2) << std::endl;
+    std::cout << json_text(nlohmann::json{{"error", e}}) << std::endl;
   }
   return exit_code;
 }
 
 }  // namespace
+
+int mpi_rank_from_environment() {
+  // Open MPI, PMIx (Open MPI 5, Slurm), MPICH/Hydra and Intel MPI (PMI), MVAPICH2.
+  for (const char* var : {"OMPI_COMM_WORLD_RANK", "PMIX_RANK", "PMI_RANK", "MV2_COMM_WORLD_RANK"}) {
+    const char* v = std::getenv(var);
+    if (v == nullptr || *v == '\0') continue;
+    char* end = nullptr;
+    const long r = std::strtol(v, &end, 10);
+    if (end != v && *end == '\0' && r >= 0) return static_cast<int>(r);
+  }
+  return 0;
+}
+
+std::string user_output_file(const std::string& path, const std::string& flag, bool require_new, bool force) {
+  if (require_new) require_new_or_force(path, force, flag);
+  return output_target(path, Symlinks::write_through).string();
+}
 
 design::Design load_design_or_embedded(const std::string& path) {
   if (path.empty()) return design::load_embedded_design();
@@ -106,7 +129,7 @@ void require_finite_json(const nlohmann::json& j, const std::string& path) {
 
 void print_json(const nlohmann::json& j) {
   require_finite_json(j);
-  std::cout << j.dump(2) << '\n';
+  std::cout << json_text(j) << '\n';
 }
 
 void progress(bool quiet, const std::string& line) {
@@ -122,10 +145,6 @@ const char* exit_code_text() {
          "please report it with the command line). With --json, codes 2-4 also\n"
          "print {\"error\": {\"kind\", \"message\", \"exit_code\"}} on stdout.";
 }
-
-// blue diff (tools/cli/cmd_diff.cpp). Declared here rather than in cli.hpp so that adding it
-// does not rebuild every subcommand; move it to cli.hpp's list when cli.hpp next changes.
-void register_diff(CLI::App& app, Cli& cli);
 
 int run(int argc, const char* const* argv) {
   Cli cli;
@@ -166,7 +185,7 @@ int run(int argc, const char* const* argv) {
   } catch (const CLI::CallForVersion& e) {
     return app.exit(e);
   } catch (const CLI::ParseError& e) {
-    app.exit(e);  // CLI11's message and "Run with --help" on stderr
+    if (mpi_rank_from_environment() == 0) app.exit(e);  // CLI11's message and "Run with --help" on stderr
     return fail(json, "usage", 2, e.what(), "");
   } catch (const UnknownSubcommand& e) {
     return fail(json, "usage", 2, e.what(), "blue: error: ", e.suggestion);

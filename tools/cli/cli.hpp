@@ -53,6 +53,21 @@ void register_topopt(CLI::App& app, Cli& cli);    // blue topopt 2d|3d
 void register_dynamics(CLI::App& app, Cli& cli);  // blue dynamics, blue motors, blue export urdf
 void register_fit(CLI::App& app, Cli& cli);       // blue fit (bench log -> identified parameters)
 void register_size(CLI::App& app, Cli& cli);      // blue size (design search: tools/cli/sizing)
+void register_diff(CLI::App& app, Cli& cli);      // blue diff (two designs or two results.json)
+
+/// A file the user names as an output (`blue init FILE`, `blue migrate OLD NEW`, `--stl`,
+/// `--stress-csv`, `blue export urdf|mjcf FILE`), checked before any work by the one write
+/// rule (analysis/file_guard.hpp): a device node, FIFO, folder, socket, dangling link or link
+/// loop there is refused (InputError naming the path and what it is); a symbolic link to a
+/// regular file is written through (the link stays). With `require_new`, an existing file is
+/// refused unless `force`: the one --force rule of every subcommand. Returns the path to write.
+std::string user_output_file(const std::string& path, const std::string& flag, bool require_new = false,
+                             bool force = false);
+
+/// This process's rank under mpirun, read from the launcher's environment (Open MPI's
+/// OMPI_COMM_WORLD_RANK, PMIX_RANK, PMI_RANK, MV2_COMM_WORLD_RANK); 0 when not under MPI.
+/// Errors are reported by rank 0 only.
+int mpi_rank_from_environment();
 
 /// The exit codes, as `blue --help` and the README state them.
 const char* exit_code_text();

@@ -1,9 +1,11 @@
 // blue check: the whole pipeline on one design, then the table, the JSON or the report folder.
 #include <iostream>
 #include <memory>
+#include <optional>
 
 #include "analysis/atomic_file.hpp"
 #include "analysis/input_error.hpp"
+#include "analysis/output_folder.hpp"
 #include "reports/render.hpp"
 #include "tools/cli/cli.hpp"
 #include "tools/cli/design_option.hpp"
@@ -24,6 +26,7 @@ struct CheckArgs {
   bool assumptions = false;
   double assumption_step = 10;  // [%]
   std::vector<std::string> assumptions_under;
+  bool allow_outside_logs = false;
 };
 
 }  // namespace
@@ -54,6 +57,9 @@ void register_check(CLI::App& app, Cli& cli) {
   sub->add_option("--assumptions-under", args->assumptions_under,
                   "With --assumptions, move only the assumed values under this design path (repeatable), "
                   "e.g. --assumptions-under transmission. --assumptions-under robot.dimensions");
+  sub->add_flag("--allow-outside-logs", args->allow_outside_logs,
+                "Read the design's tests: bench logs also when they lie outside the design file's folder "
+                "(default: refused, exit 2; links are followed to decide)");
   add_set_option(sub, args->set);
   sub->footer(
       "Examples:\n"
@@ -69,11 +75,21 @@ void register_check(CLI::App& app, Cli& cli) {
     if (!args->assumptions_under.empty() && !args->assumptions)
       throw InputError("--assumptions-under needs --assumptions");
     const design::Design design = load_design_with_overrides(args->design, args->set);
+    if (args->assumptions) {  // bad --assumption-step / --assumptions-under: exit 2 before any work
+      RegisterOptions ro;
+      ro.step = args->assumption_step / 100;
+      ro.only_under = args->assumptions_under;
+      check_register_options(design, ro);
+    }
     PipelineOptions options;
     options.quiet = args->quiet;
     options.topopt = args->topopt == "3d" ? TopoptMode::three_d : TopoptMode::two_d;
-    check_input_files(design);  // before --out is created: a bad design leaves nothing behind
-    if (!args->out.empty()) require_writable_dir(args->out, "--out", /*create=*/true);
+    options.allow_outside_logs = args->allow_outside_logs;
+    check_input_files(design, options.allow_outside_logs);  // before --out is created: a bad design leaves nothing behind
+    // The output folder is locked now (a second run on it is refused before any work) and
+    // written as one set: a staging folder beside it, swapped in at the end.
+    std::optional<OutputFolder> folder;
+    if (!args->out.empty()) folder.emplace(args->out, "--out", "check");
 
     // 2) Run every stage into one Results value.
     PipelineOutput out = run_pipeline(design, options);
@@ -103,11 +119,13 @@ void register_check(CLI::App& app, Cli& cli) {
       }
     }
 
-    // 3) Render and write: report files first (rendered in memory, then each written
-    //    atomically), then the artifacts.
-    if (!args->out.empty()) {
-      std::vector<std::string> written = reports::write_report_folder(out.results, args->out);
-      for (const std::string& f : write_artifacts(out.artifacts, args->out)) written.push_back(f);
+    // 3) Render and write: report files first (rendered in memory), then the artifacts, all
+    //    into the staging folder, which then replaces the output folder in one step.
+    if (folder) {
+      const std::string staging = folder->staging().string();
+      std::vector<std::string> written = reports::write_report_folder(out.results, staging);
+      for (const std::string& f : write_artifacts(out.artifacts, staging)) written.push_back(f);
+      folder->commit();
       progress(args->quiet, "wrote " + std::to_string(written.size()) + " files into " + args->out +
                                 " (open " + args->out + "/report.html)");
     }

@@ -1,5 +1,6 @@
 // blue diff A B: what changed between two designs (or two results.json) for a reviewer: the
 // inputs that differ and the checks whose verdict or utilisation changed.
+#include <optional>
 #include <filesystem>
 #include <fstream>
 #include <iostream>
@@ -7,6 +8,9 @@
 #include <sstream>
 
 #include "analysis/atomic_file.hpp"
+#include "analysis/file_guard.hpp"
+#include "analysis/json_text.hpp"
+#include "analysis/output_folder.hpp"
 #include "analysis/input_error.hpp"
 #include "reports/diff.hpp"
 #include "reports/results.hpp"
@@ -25,6 +29,9 @@ struct DiffArgs {
 };
 
 std::string read_file(const std::string& path) {
+  // A FIFO, a device or a folder is refused before it is opened; so is a file larger than any
+  // results.json (BLUE's is about 1 MB) or design.
+  (void)require_input_file(path, "design or results.json", 64ull << 20);
   std::ifstream in(path, std::ios::binary);
   if (!in) throw InputError(path + ": cannot be read");
   std::stringstream s;
@@ -77,12 +84,13 @@ void register_diff(CLI::App& app, Cli& cli) {
   sub->callback([args, &cli]() {
     const nlohmann::json a = results_of(args->a, args->quiet);
     const nlohmann::json b = results_of(args->b, args->quiet);
-    if (!args->out.empty()) require_writable_dir(args->out, "--out", /*create=*/true);
+    std::optional<OutputFolder> folder;  // locked now, written as one set at the end
+    if (!args->out.empty()) folder.emplace(args->out, "--out", "diff");
     const reports::ResultsDiff d = reports::diff_results(a, b, args->a, args->b);
-    if (!args->out.empty()) {
-      namespace fs = std::filesystem;
-      write_text_atomically(fs::path(args->out) / "diff.html", reports::diff_html(d, args->a, args->b));
-      write_text_atomically(fs::path(args->out) / "diff.json", reports::to_json(d, args->a, args->b).dump(2) + "\n");
+    if (folder) {
+      write_text_atomically(folder->staging() / "diff.html", reports::diff_html(d, args->a, args->b));
+      write_text_atomically(folder->staging() / "diff.json", json_text(reports::to_json(d, args->a, args->b)) + "\n");
+      folder->commit();
       progress(args->quiet, "wrote diff.html and diff.json into " + args->out);
     }
     if (args->json)

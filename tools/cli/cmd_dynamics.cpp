@@ -260,9 +260,10 @@ void register_dynamics(CLI::App& app, Cli& cli) {
         "Example:\n  blue export urdf blue.urdf && check_urdf blue.urdf\n"
         "Exit codes: 0 written, 2 bad input.");
     sub->callback([=, &cli] {
+      const std::string target = user_output_file(*file, "blue export urdf FILE");  // before any work
       const design::Design d = load_design_with_overrides(*design, *sets);
       const ExportedRobot r = exported_robot(d, *fallback, *quiet);
-      dynamics::write_urdf(*file, r.built.model, d.name.empty() ? "robot" : d.name, r.extras);
+      dynamics::write_urdf(target, r.built.model, d.name.empty() ? "robot" : d.name, r.extras);
       progress(*quiet, "wrote " + *file);
       cli.exit_code = 0;
     });
@@ -296,12 +297,13 @@ void register_dynamics(CLI::App& app, Cli& cli) {
         "Example:\n  blue export mjcf robot.xml && python3 -m mujoco.viewer --mjcf=robot.xml\n"
         "Exit codes: 0 written, 2 bad input.");
     sub->callback([=, &cli] {
+      const std::string target = user_output_file(*file, "blue export mjcf FILE");  // before any work
       const design::Design d = load_design_with_overrides(*design, *sets);
       const ExportedRobot r = exported_robot(d, *fallback, *quiet);
       dynamics::MjcfOptions opt;
       opt.timestep = d.dynamics->control.period;
       opt.floating_base = *floating;
-      dynamics::write_mjcf(*file, r.built.model, d.name.empty() ? "robot" : d.name, r.extras, opt);
+      dynamics::write_mjcf(target, r.built.model, d.name.empty() ? "robot" : d.name, r.extras, opt);
       progress(*quiet, "wrote " + *file);
       cli.exit_code = 0;
     });

@@ -1,6 +1,7 @@
 // blue fit [DESIGN] --log FILE.csv --joint NAME [--fit damping,friction,...] [--out DIR] [--json]:
 // an encoder bench log overlaid on the simulated bench test, and the selected actuator
 // parameters identified (analysis/identify).
+#include <optional>
 #include <fmt/format.h>
 
 #include <chrono>
@@ -11,6 +12,7 @@
 #include <sstream>
 
 #include "analysis/atomic_file.hpp"
+#include "analysis/output_folder.hpp"
 #include "analysis/dynamics/motors.hpp"
 #include "analysis/identify/fit.hpp"
 #include "analysis/identify/fitted_design.hpp"
@@ -133,7 +135,8 @@ void register_fit(CLI::App& app, Cli& cli) {
     spec.path = *log;
     spec.joint = *joint;
     if (!fit->empty()) spec.parameters = id::parse_parameter_list(*fit, "--fit");
-    if (!out->empty()) require_writable_dir(*out, "--out", true);
+    std::optional<OutputFolder> folder;  // locked now, written as one set at the end
+    if (!out->empty()) folder.emplace(*out, "--out", "fit");
     std::optional<std::vector<dynamics::NamedInertial>> inertials;
     if (!*fallback && d.root && d.root->has("bodies") && d.dynamics) {
       progress(*quiet, "blue fit: computing body mass properties (bodies:) for the dynamics model");
@@ -143,12 +146,13 @@ void register_fit(CLI::App& app, Cli& cli) {
                          (spec.parameters.empty() ? "" : " (fitting " + *fit + ")"));
     const id::BenchFit f = id::fit_bench_log(d, spec, {}, inertials ? &*inertials : nullptr);
     std::string fitted_path;
-    if (!out->empty()) {
+    if (folder) {
       namespace fs = std::filesystem;
       const std::string text = id::fitted_design_text(d.text, d.source_file, f.result,
                                                       fs::path(*log).filename().string(), today_utc());
-      fitted_path = (fs::path(*out) / "fitted.yaml").string();
-      write_text_atomically(fitted_path, text);
+      fitted_path = (fs::path(*out) / "fitted.yaml").string();  // the name it has once swapped in
+      const fs::path dir = folder->staging();
+      write_text_atomically(dir / "fitted.yaml", text);
       std::ostringstream csv;
       csv.precision(9);
       csv << "t_s,measured_deg,sim_design_deg,sim_fitted_deg,residual_fitted_deg\n";
@@ -156,10 +160,11 @@ void register_fit(CLI::App& app, Cli& cli) {
       for (std::size_t k = 0; k < r.t.size(); ++k)
         csv << r.t[k] << ',' << r.measured[k] * kDeg << ',' << r.sim_before[k] * kDeg << ',' << r.sim_after[k] * kDeg
             << ',' << (r.sim_after[k] - r.measured[k]) * kDeg << '\n';
-      write_text_atomically(fs::path(*out) / "overlay.csv", csv.str());
+      write_text_atomically(dir / "overlay.csv", csv.str());
       const reports::FitFigures fig = reports::fit_figures(r, fs::path(*log).filename().string());
-      write_text_atomically(fs::path(*out) / "fit_overlay.svg", fig.overlay);
-      write_text_atomically(fs::path(*out) / "fit_residual.svg", fig.residual);
+      write_text_atomically(dir / "fit_overlay.svg", fig.overlay);
+      write_text_atomically(dir / "fit_residual.svg", fig.residual);
+      folder->commit();
     }
     const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     if (*json)

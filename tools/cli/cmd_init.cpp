@@ -13,7 +13,7 @@ void register_init(CLI::App& app, Cli& cli) {
   auto file = std::make_shared<std::string>("blue.yaml");
   auto force = std::make_shared<bool>(false);
   sub->add_option("FILE", *file, "Design file to write (default blue.yaml; '-' for stdout)");
-  sub->add_flag("--force", *force, "Overwrite FILE if it exists");
+  sub->add_flag("--force", *force, "Replace FILE if it exists (a regular file only: never a device, FIFO or folder)");
   sub->footer("Example:\n  blue init my-robot.yaml && blue check my-robot.yaml");
   sub->callback([file, force, &cli] {
     const std::string& text = design::embedded_design_text();
@@ -22,11 +22,9 @@ void register_init(CLI::App& app, Cli& cli) {
       cli.exit_code = 0;
       return;
     }
-    const std::filesystem::path p(*file);
-    std::error_code ec;
-    if (std::filesystem::exists(p, ec) && !*force)
-      throw InputError(*file + ": file exists (use --force to overwrite)");
-    if (std::filesystem::is_directory(p, ec)) throw InputError(*file + ": is a folder, expected a file name");
+    // An existing FILE needs --force; a device, FIFO or folder is refused even with it; a
+    // symbolic link to a regular file is written through (tools/cli/cli.hpp user_output_file).
+    const std::string p = user_output_file(*file, "blue init", /*require_new=*/true, *force);
     write_text_atomically(p, text);
     std::cerr << "wrote " << *file << " (the BLUE design; edit it and run `blue check " << *file << "`)\n";
     cli.exit_code = 0;

@@ -12,6 +12,7 @@
 #include <sstream>
 
 #include "analysis/atomic_file.hpp"
+#include "analysis/file_guard.hpp"
 #include "analysis/input_error.hpp"
 #include "tools/cli/cli.hpp"
 
@@ -60,6 +61,7 @@ std::pair<std::size_t, std::size_t> child_line(const std::vector<std::string>& l
 void register_migrate(CLI::App& app, Cli& cli) {
   auto from = std::make_shared<std::string>();
   auto to = std::make_shared<std::string>();
+  auto force = std::make_shared<bool>(false);
   CLI::App* sub = app.add_subcommand(
       "migrate",
       "Rewrite a design written for the earlier schema into the current one, keeping every comment: the belt "
@@ -67,11 +69,17 @@ void register_migrate(CLI::App& app, Cli& cli) {
       "belt efficiency stated only under motor: becomes each stage's efficiency). The result is validated before it "
       "is written.");
   sub->add_option("OLD", *from, "Design file to read")->required();
-  sub->add_option("NEW", *to, "Design file to write (may not be OLD)")->required();
+  sub->add_option("NEW", *to, "Design file to write (may not be OLD; an existing NEW needs --force)")->required();
+  sub->add_flag("--force", *force, "Replace NEW if it exists (a regular file only: never a device, FIFO or folder)");
   sub->footer("Example:\n  blue migrate my-robot-2025.yaml my-robot.yaml && blue check my-robot.yaml\n"
               "Exit codes: 0 written, 2 bad input (unreadable file, a result that does not validate).");
-  sub->callback([from, to, &cli] {
-    if (*from == *to) throw InputError("blue migrate: NEW must differ from OLD (" + *from + "); write a new file");
+  sub->callback([from, to, force, &cli] {
+    // The same file by the file system (a.yaml and ./a.yaml, a link to it), not by spelling.
+    if (*from == *to || same_file(*from, *to))
+      throw InputError("blue migrate: NEW (" + *to + ") is the same file as OLD (" + *from + "); write a new file");
+    (void)require_input_file(*from, "design file", design::kMaxDesignFileBytes);
+    // NEW is checked before anything is read: exists without --force, a device, a FIFO, a folder.
+    const std::string target = user_output_file(*to, "blue migrate NEW", /*require_new=*/true, *force);
     std::ifstream in(*from, std::ios::binary);
     if (!in) throw InputError(*from + ": cannot open design file");
     std::vector<std::string> lines;
@@ -138,7 +146,7 @@ void register_migrate(CLI::App& app, Cli& cli) {
     } catch (const InputError& e) {
       throw InputError(std::string("blue migrate: the migrated design does not validate: ") + e.what());
     }
-    write_text_atomically(*to, out.str());
+    write_text_atomically(target, out.str());
     if (changes.empty()) std::cerr << "blue migrate: " << *from << " is already in the current form; copied\n";
     for (const auto& c : changes) std::cerr << "blue migrate: " << c << '\n';
     std::cerr << "blue migrate: wrote " << *to << '\n';

@@ -4,9 +4,12 @@
 #include <filesystem>
 #include <iostream>
 #include <memory>
+#include <optional>
 #include <thread>
 
 #include "analysis/atomic_file.hpp"
+#include "analysis/json_text.hpp"
+#include "analysis/output_folder.hpp"
 #include "analysis/input_error.hpp"
 #include "tools/cli/cli.hpp"
 #include "tools/cli/design_option.hpp"
@@ -80,7 +83,9 @@ void register_size(CLI::App& app, Cli& cli) {
     so.threads = args->threads > 0 ? args->threads : std::max(1u, std::min(2u, std::thread::hardware_concurrency()));
     const bool quiet = args->quiet;
     so.progress = [quiet](const std::string& line) { progress(quiet, line); };
-    if (!args->out.empty()) require_writable_dir(args->out, "--out", /*create=*/true);
+    // The output folder: locked now, written as one set (staging folder swapped in at the end).
+    std::optional<OutputFolder> folder;
+    if (!args->out.empty()) folder.emplace(args->out, "--out", "size");
     const sizing::Space space = sizing::build_space(design, args->vary, !args->no_defaults);
 
     // 2) Search and confirm.
@@ -88,18 +93,19 @@ void register_size(CLI::App& app, Cli& cli) {
 
     // 3) Write: the sized design (only a confirmed pass), the report, the JSON.
     std::string sized_path;
-    if (!args->out.empty()) {
-      const std::filesystem::path dir(args->out);
+    if (folder) {
+      const std::filesystem::path dir = folder->staging();
       if (r.best) {
-        sized_path = (dir / "sized.yaml").string();
+        sized_path = (std::filesystem::path(args->out) / "sized.yaml").string();  // the name it will have
         const std::string text = sizing::sized_design_text(design, r, r.confirmations[*r.best].full);
         (void)design::load_design_text(text, sized_path);  // refuse to write a file that does not load
-        write_text_atomically(sized_path, text);
+        write_text_atomically(dir / "sized.yaml", text);
       }
       write_text_atomically(dir / "size.md", sizing::report_markdown(r, sized_path));
       write_text_atomically(dir / "size.html", sizing::report_html(r, sized_path));
       write_text_atomically(dir / "size_pareto.svg", sizing::pareto_svg(r));
-      write_text_atomically(dir / "size.json", sizing::to_json(r, sized_path).dump(2) + "\n");
+      write_text_atomically(dir / "size.json", json_text(sizing::to_json(r, sized_path)) + "\n");
+      folder->commit();
       progress(quiet, "wrote " + std::string(r.best ? "sized.yaml, " : "") + "size.md, size.html, size.json and "
                       "size_pareto.svg into " + args->out);
     }

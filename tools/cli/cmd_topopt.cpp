@@ -12,6 +12,8 @@
 #include <memory>
 
 #include "analysis/atomic_file.hpp"
+#include "analysis/output_folder.hpp"
+#include "analysis/json_text.hpp"
 #include "analysis/input_error.hpp"
 #include "meshes/io/write_stl.hpp"
 #include "meshes/isosurface/density_isosurface.hpp"
@@ -209,6 +211,10 @@ void run_topopt(const TopoptArgs& a, Cli& cli) {
   if (!a.out.empty()) require_writable_dir(a.out, "--out", /*create=*/true);
   if (!a.stl.empty()) require_writable_dir(fs::path(a.stl).parent_path(), "--stl");
   if (!a.stress_csv.empty()) require_writable_dir(fs::path(a.stress_csv).parent_path(), "--stress-csv");
+  // Files the user names: a device, FIFO or folder there is refused now, before the solve; a
+  // symbolic link to a regular file is written through (the rule of analysis/file_guard.hpp).
+  const std::string stl_target = a.stl.empty() ? std::string() : user_output_file(a.stl, "--stl");
+  const std::string stress_target = a.stress_csv.empty() ? std::string() : user_output_file(a.stress_csv, "--stress-csv");
   require(std::isfinite(a.stress_q) && a.stress_q > 0 && a.stress_q <= o.penal, "--stress-exponent", a.stress_q, "",
           "must be in (0, p] (p = --penal)");
 
@@ -269,21 +275,23 @@ void run_topopt(const TopoptArgs& a, Cli& cli) {
   const StressAnalysis st = analyse_stress(full_problem, r.xPhys, so_stress);
   add_stress_json(j, st);
   if (!a.stress_csv.empty()) {
-    write_stress_csv(a.stress_csv, st, r.xPhys);
+    write_stress_csv(stress_target, st, r.xPhys);
     j["stress_csv"] = a.stress_csv;
   }
   j["symmetry"] = nlohmann::json::array();
   for (int ax : sym_axes) j["symmetry"].push_back(axis_name(ax));
   j["solved_elements"] = problem.grid.element_count();
   nlohmann::json outputs = nlohmann::json::array();
+  std::optional<OutputFolder> folder;  // --out as one set: staging folder, swapped in at the end
   if (!a.out.empty()) {
-    const fs::path dir(a.out);
+    folder.emplace(a.out, "--out", "topopt");
+    const fs::path dir = folder->staging();
     write_density_png(dir / "density.png", r.grid, r.xPhys);
     write_density_csv(dir / "density.csv", r.grid, r.xPhys);
     write_history_csv(dir / "history.csv", r);
-    write_text_atomically(dir / "history.json", j["history"].dump(2) + "\n");
+    write_text_atomically(dir / "history.json", json_text(j["history"]) + "\n");
     for (const char* f : {"density.png", "density.csv", "history.csv", "history.json", "result.json"})
-      outputs.push_back((dir / f).string());
+      outputs.push_back((fs::path(a.out) / f).string());
   }
   if (a.three_d && !a.stl.empty()) {
     meshes::DensityGrid grid;
@@ -300,7 +308,7 @@ void run_topopt(const TopoptArgs& a, Cli& cli) {
     meshes::StlWriteOptions so;
     so.format = a.ascii ? meshes::StlFormat::ascii : meshes::StlFormat::binary;
     so.name = "blue topopt " + r.problem;
-    meshes::write_stl(a.stl, iso.mesh, so);
+    meshes::write_stl(stl_target, iso.mesh, so);
     j["stl"] = a.stl;
     j["stl_triangles"] = iso.triangles;
     j["stl_volume_mm3"] = iso.volume * 1e9;
@@ -315,7 +323,10 @@ void run_topopt(const TopoptArgs& a, Cli& cli) {
   }
   if (!a.stress_csv.empty()) outputs.push_back(a.stress_csv);
   j["outputs"] = outputs;
-  if (!a.out.empty()) write_text_atomically(fs::path(a.out) / "result.json", j.dump(2) + "\n");
+  if (folder) {
+    write_text_atomically(folder->staging() / "result.json", json_text(j) + "\n");
+    folder->commit();
+  }
   if (a.json) {
     print_json(j);
   } else {

@@ -13,6 +13,9 @@
 #include <optional>
 
 #include "analysis/atomic_file.hpp"
+#include "analysis/file_guard.hpp"
+#include "analysis/identify/bench_log.hpp"
+#include "analysis/utf8.hpp"
 #include "analysis/belt/belt_checks.hpp"
 #include "analysis/dynamics/mjcf.hpp"
 #include "analysis/dynamics/motors.hpp"
@@ -521,11 +524,29 @@ std::string seconds_text(double s) {
 
 // Files the stages will read, looked for before the first stage runs (a missing bench log
 // found after the shin optimization would cost the user its run time).
-void check_input_files(const design::Design& design) {
+void check_input_files(const design::Design& design, bool allow_outside_logs) {
+  namespace fs = std::filesystem;
   for (const identify::BenchTestSpec& t : design.tests) {
     const std::string path = identify::resolve_log_path(t, design.source_file);
-    if (!std::filesystem::is_regular_file(path))
-      throw InputError(t.where + ".log: " + path + ": cannot open bench log (no such file)");
+    try {
+      (void)require_input_file(path, "bench log", identify::kMaxBenchLogBytes);
+    } catch (const InputError& e) {
+      throw InputError(t.where + ".log: " + e.what());
+    }
+    if (allow_outside_logs) continue;
+    // The rule (default): a design's bench logs are read from its folder and below only, links
+    // followed, so that a design from elsewhere cannot pull other files into its report.
+    std::error_code ec;
+    const bool embedded = design.source_file.empty() || design.source_file.front() == '<';
+    const fs::path folder = fs::weakly_canonical(
+        embedded ? fs::current_path() : fs::absolute(design.source_file).parent_path(), ec);
+    const fs::path target = fs::weakly_canonical(fs::absolute(path), ec);
+    const fs::path rel = target.lexically_relative(folder);
+    if (rel.empty() || *rel.begin() == "..")
+      throw InputError(t.where + ".log = " + printable_text(t.log) + ": is " + printable_text(target.string()) +
+                       ", outside the design's folder " + printable_text(folder.string()) +
+                       "; bench logs are read from the design's folder and below only (pass --allow-outside-logs "
+                       "to read it)");
   }
 }
 
@@ -540,7 +561,7 @@ PipelineOutput run_pipeline(const design::Design& design, const PipelineOptions&
   for (const design::Override& o : design.overrides) r.provenance.overrides.emplace_back(o.path, o.value);
   r.design_text = design.text;
 
-  check_input_files(design);
+  check_input_files(design, options.allow_outside_logs);
 
   Context ctx{design, options, out};
   const std::size_t n = sizeof kStages / sizeof kStages[0];

@@ -26,6 +26,9 @@ struct PipelineOptions {
   /// times), and whose mass properties are used when `reuse_mass` (the bodies are unchanged).
   const reports::Results* reuse = nullptr;
   bool reuse_mass = false;
+  /// Read `tests:` bench logs that lie outside the design file's folder (`--allow-outside-logs`).
+  /// Default false: such a log is refused (exit 2) naming where it resolves to.
+  bool allow_outside_logs = false;
 };
 
 /// A file a stage produced for the output folder (shin.stl, robot.urdf), written only after
@@ -48,9 +51,12 @@ struct PipelineOutput {
 /// solver fails.
 PipelineOutput run_pipeline(const design::Design& design, const PipelineOptions& options);
 
-/// Refuses (InputError) a design whose stages would read a file that is not there (a bench
-/// log of `tests:`), before anything runs or is written. run_pipeline() calls it first.
-void check_input_files(const design::Design& design);
+/// Refuses (InputError) a design whose stages would read a file that is not there or not a
+/// regular file (a bench log of `tests:` that is missing, a folder, a FIFO, a device, too
+/// large), or, unless `allow_outside_logs`, lies outside the design file's folder (links
+/// followed; the embedded design's folder is the current one), before anything runs or is
+/// written. run_pipeline() calls it first.
+void check_input_files(const design::Design& design, bool allow_outside_logs = false);
 
 /// Writes each artifact into `dir` (which must exist); returns the file names written.
 std::vector<std::string> write_artifacts(const std::vector<Artifact>& artifacts, const std::string& dir);

@@ -157,3 +157,30 @@ TEST_CASE("blue check: a tests: log that is missing names the design entry and t
   CHECK_THROWS_WITH(cli::run_pipeline(d, opt), Contains("tests[0]") && Contains("nowhere.csv") && Contains("cannot open"));
   fs::remove_all(dir);
 }
+
+TEST_CASE("blue check: a tests: log outside the design's folder is refused unless allowed; links are followed",
+          "[analysis][identify][pipeline][errors][hardening]") {
+  const fs::path dir = temp_dir("outside");
+  fs::create_directories(dir / "design");
+  std::ofstream(dir / "elsewhere.csv") << "t_s\n";
+  std::ofstream(dir / "design" / "inside.csv") << "t_s\n";
+  fs::create_symlink(dir / "elsewhere.csv", dir / "design" / "link.csv");
+  const fs::path file = dir / "design" / "robot.yaml";
+  const auto design_with = [&](const std::string& log) {
+    std::ofstream(file) << with_tests("  - {log: " + log + ", joint: l_hip_flexion}\n");
+    return design::load_design_file(file.string());
+  };
+  // Default: refused, naming the entry, where the path leads and the flag that allows it.
+  for (const std::string& log : std::vector<std::string>{"../elsewhere.csv", (dir / "elsewhere.csv").string(), "link.csv"}) {
+    INFO("log: " << log);
+    CHECK_THROWS_WITH(cli::check_input_files(design_with(log)),
+                      Contains("tests[0].log = " + log) && Contains("outside the design's folder") &&
+                          Contains("--allow-outside-logs"));
+    CHECK_NOTHROW(cli::check_input_files(design_with(log), /*allow_outside_logs=*/true));
+  }
+  CHECK_NOTHROW(cli::check_input_files(design_with("inside.csv")));
+  // A folder or a FIFO named as a log is refused before anything runs.
+  fs::create_directories(dir / "design" / "logs");
+  CHECK_THROWS_WITH(cli::check_input_files(design_with("logs")), Contains("tests[0].log") && Contains("is a directory"));
+  fs::remove_all(dir);
+}
