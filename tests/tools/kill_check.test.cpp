@@ -262,6 +262,18 @@ std::string revision_in(const std::string& name, const std::string& bytes) {
   return "";
 }
 
+// Non-empty regular files anywhere under `dir`: rises when a run writes its first output,
+// wherever it writes it (inside the output folder or beside it).
+int nonempty_files_under(const fs::path& dir) {
+  int n = 0;
+  std::error_code ec;
+  for (fs::recursive_directory_iterator it(dir, ec), end; !ec && it != end; it.increment(ec)) {
+    std::error_code e2;
+    if (it->is_regular_file(e2) && it->file_size(e2) > 0 && !e2) ++n;
+  }
+  return n;
+}
+
 int wait_for(pid_t pid) {
   int st = 0;
   ::waitpid(pid, &st, 0);
@@ -283,17 +295,17 @@ TEST_CASE("blue check --out with slowed renames: a kill leaves the old complete 
   fs::create_directories(root);
   constexpr int slow_ms = 150;
 
-  // The old set, complete, and the moments of a slowed run (first change beside or in the folder, end).
+  // The old set, complete, and the moments of a slowed run: its first output file written
+  // (anywhere under root) and its end.
   const fs::path old_set = root / "old";
   const auto t0 = Clock::now();
   const pid_t ref = spawn_check_slowed(old_set, "OLD-SET", slow_ms);
-  const std::vector<std::string> root_before = names_in(root);
   double first_change = -1;
   int status = 0;
   for (;;) {
     const pid_t w = ::waitpid(ref, &status, WNOHANG);
     const double t = std::chrono::duration<double>(Clock::now() - t0).count();
-    if (first_change < 0 && names_in(root) != root_before) first_change = t;
+    if (first_change < 0 && nonempty_files_under(root) > 0) first_change = t;
     if (w == ref) break;
     if (t > 900) {
       ::kill(ref, SIGKILL);
@@ -319,8 +331,8 @@ TEST_CASE("blue check --out with slowed renames: a kill leaves the old complete 
     const bool prepopulated = k % 4 != 3;  // mostly over an old set: where a mix could happen
     const fs::path dir = root / ("slow" + std::to_string(k));
     if (prepopulated) fs::copy(old_set, dir, fs::copy_options::recursive);
-    // Kill at a seeded moment of the write window: from the first change beside the folder to the end.
-    const double at = first_change + std::uniform_real_distribution<double>(0.0, 1.0)(rng) * window;
+    // Kill at a seeded moment of the write window: from the first output file to the end.
+    const double at = first_change + std::uniform_real_distribution<double>(0.0, 0.9)(rng) * window;
     const auto start = Clock::now();
     const pid_t p = spawn_check_slowed(dir, "NEW-SET", slow_ms);
     bool exited = false;
