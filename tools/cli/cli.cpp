@@ -129,6 +129,7 @@ void require_finite_json(const nlohmann::json& j, const std::string& path) {
 
 void print_json(const nlohmann::json& j) {
   require_finite_json(j);
+  if (mpi_rank_from_environment() != 0) return;  // under mpirun: one document, from rank 0
   std::cout << json_text(j) << '\n';
 }
 

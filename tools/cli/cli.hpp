@@ -29,7 +29,8 @@ design::Design load_design_or_embedded(const std::string& path);
 double parse_flag(const std::string& flag, const std::string& text, const units::Dimension& expected);
 
 /// Prints `j` to stdout as one JSON document (2-space indent). Throws ComputationError if any
-/// number in it is NaN or infinite (JSON has no NaN: a result must never carry one).
+/// number in it is NaN or infinite (JSON has no NaN: a result must never carry one). Under
+/// mpirun, only rank 0 prints.
 void print_json(const nlohmann::json& j);
 
 /// Throws ComputationError naming the JSON path of the first non-finite number in `j`.

@@ -6,6 +6,7 @@
 #include <sys/stat.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <filesystem>
 #include <fstream>
 #include <string>
@@ -92,7 +93,7 @@ TEST_CASE("expression: 50,000 unary minus signs are refused naming a limit, in t
 
 TEST_CASE("design: a second YAML document after the first is refused at its line", "[analysis][design][hardening]") {
   const std::string two = embedded_design_text() + "---\ndesign:\n  name: other\n";
-  const int line = static_cast<int>(std::count(embedded_design_text().begin(), embedded_design_text().end(), '\n')) + 2;
+  const int line = static_cast<int>(std::count(embedded_design_text().begin(), embedded_design_text().end(), '\n')) + 1;  // the '---'
   CHECK_THAT(error_of([&] { (void)load_design_text(two, "two.yaml"); }),
              Contains("two.yaml:" + std::to_string(line)) && Contains("second YAML document"));
   // A lone document end marker opens nothing: accepted.
