@@ -25,6 +25,7 @@
 #include <sys/stat.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cerrno>
 #include <cstring>
 #include <filesystem>
@@ -42,7 +43,6 @@ namespace blue {
 
 class OutputFolder {
  public:
-
   /// Locks `dir` (refused with InputError when another run holds the lock), removes stale
   /// staging folders of earlier killed runs and creates a fresh, empty staging folder.
   /// `flag` names the option in messages ("--out"), `command` the writer ("check", "size"):
@@ -108,11 +108,14 @@ class OutputFolder {
     std::vector<std::string> ours;
     for (fs::directory_iterator it(staging_, ec), end; !ec && it != end; it.increment(ec))
       ours.push_back(it->path().filename().string());
+    std::sort(ours.begin(), ours.end());
     const std::set<std::string> ours_set(ours.begin(), ours.end());
     // 1) Entries of the old set that blue did not write are carried over.
     struct stat st {};
     const bool exists = ::lstat(target_.c_str(), &st) == 0;
     if (exists) {
+      // The folder keeps its permissions (the staging folder was made with the umask's).
+      fs::permissions(staging_, fs::status(target_, ec).permissions(), ec);
       const std::set<std::string> previous = manifest_names(target_ / manifest_);
       for (fs::directory_iterator it(target_, ec), end; !ec && it != end; it.increment(ec)) {
         const std::string name = it->path().filename().string();
