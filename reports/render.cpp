@@ -1,15 +1,15 @@
 // Terminal table, report.html, report.md and the folder writer: see render.hpp.
 #include "reports/render.hpp"
-#include "analysis/json_text.hpp"
-#include "analysis/utf8.hpp"
+#include "core/json_text.hpp"
+#include "core/utf8.hpp"
 
 #include <algorithm>
 #include <cmath>
 #include <map>
 #include <sstream>
 
-#include "analysis/atomic_file.hpp"
-#include "analysis/input_error.hpp"
+#include "core/atomic_file.hpp"
+#include "core/input_error.hpp"
 #include "reports/input_sources.hpp"
 #include "reports/review.hpp"
 #include "reports/svg_plot.hpp"

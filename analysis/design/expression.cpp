@@ -5,8 +5,8 @@
 #include <vector>
 
 #include "analysis/design/design_node.hpp"
-#include "analysis/input_error.hpp"
-#include "analysis/utf8.hpp"
+#include "core/input_error.hpp"
+#include "core/utf8.hpp"
 
 namespace blue::design {
 namespace {

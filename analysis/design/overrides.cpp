@@ -3,9 +3,9 @@
 #include <cctype>
 
 #include "analysis/design/design_node.hpp"
-#include "analysis/input_error.hpp"
-#include "analysis/text.hpp"
-#include "analysis/utf8.hpp"
+#include "core/input_error.hpp"
+#include "core/text.hpp"
+#include "core/utf8.hpp"
 
 namespace blue::design {
 namespace {

@@ -7,9 +7,9 @@
 #include <sstream>
 
 #include "analysis/design/design_node.hpp"
-#include "analysis/file_guard.hpp"
-#include "analysis/input_error.hpp"
-#include "analysis/utf8.hpp"
+#include "core/file_guard.hpp"
+#include "core/input_error.hpp"
+#include "core/utf8.hpp"
 
 namespace blue::identify {
 

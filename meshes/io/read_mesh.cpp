@@ -15,9 +15,9 @@
 #include <functional>
 #include <sstream>
 
-#include "analysis/file_guard.hpp"
-#include "analysis/input_error.hpp"
-#include "analysis/resource_guard.hpp"
+#include "core/file_guard.hpp"
+#include "core/input_error.hpp"
+#include "core/resource_guard.hpp"
 #include "meshes/io/format_precheck.hpp"
 #include "meshes/io/reader_common.hpp"
 

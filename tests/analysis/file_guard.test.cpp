@@ -1,7 +1,7 @@
 // Tests of analysis/file_guard.hpp and the write rule of analysis/atomic_file.hpp: what is not
 // a regular file is never read nor replaced; a link the user names is written through. Every
 // special file is made in a temporary folder; /dev/null and /dev/zero are only stat'ed.
-#include "analysis/file_guard.hpp"
+#include "core/file_guard.hpp"
 
 #include <catch2/catch.hpp>
 
@@ -12,7 +12,7 @@
 #include <fstream>
 #include <sstream>
 
-#include "analysis/atomic_file.hpp"
+#include "core/atomic_file.hpp"
 
 namespace fs = std::filesystem;
 using Catch::Matchers::Contains;

@@ -1,6 +1,6 @@
 // Tests of analysis/output_folder.hpp: an output folder replaced as one set, entries blue did
 // not write carried over, stale staging folders removed, and a second run on the folder refused.
-#include "analysis/output_folder.hpp"
+#include "core/output_folder.hpp"
 
 #include <catch2/catch.hpp>
 
@@ -11,7 +11,7 @@
 #include <set>
 #include <sstream>
 
-#include "analysis/atomic_file.hpp"
+#include "core/atomic_file.hpp"
 
 namespace fs = std::filesystem;
 using Catch::Matchers::Contains;

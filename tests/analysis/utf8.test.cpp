@@ -1,6 +1,6 @@
 // Tests of analysis/utf8.hpp: finding, replacing and placing bytes that are not UTF-8, and
 // text as a message may echo it.
-#include "analysis/utf8.hpp"
+#include "core/utf8.hpp"
 
 #include <catch2/catch.hpp>
 

@@ -19,7 +19,7 @@
 
 #include <nlohmann/json.hpp>
 
-#include "analysis/output_folder.hpp"
+#include "core/output_folder.hpp"
 
 namespace fs = std::filesystem;
 using Catch::Matchers::Contains;

@@ -9,8 +9,8 @@
 #include <fmt/format.h>
 
 #include "analysis/design/design_node.hpp"
-#include "analysis/input_error.hpp"
-#include "analysis/utf8.hpp"
+#include "core/input_error.hpp"
+#include "core/utf8.hpp"
 #include "reports/review.hpp"
 #include "tools/cli/cli.hpp"
 

@@ -1,5 +1,5 @@
 #include "tools/cli/cli.hpp"
-#include "analysis/json_text.hpp"
+#include "core/json_text.hpp"
 
 #include <cmath>
 #include <cstdlib>
@@ -7,8 +7,8 @@
 #include <iostream>
 
 #include "analysis/design/design_node.hpp"
-#include "analysis/file_guard.hpp"
-#include "analysis/input_error.hpp"
+#include "core/file_guard.hpp"
+#include "core/input_error.hpp"
 
 namespace blue::cli {
 

@@ -3,9 +3,9 @@
 #include <memory>
 #include <optional>
 
-#include "analysis/atomic_file.hpp"
-#include "analysis/input_error.hpp"
-#include "analysis/output_folder.hpp"
+#include "core/atomic_file.hpp"
+#include "core/input_error.hpp"
+#include "core/output_folder.hpp"
 #include "reports/render.hpp"
 #include "tools/cli/cli.hpp"
 #include "tools/cli/design_option.hpp"

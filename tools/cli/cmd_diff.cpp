@@ -7,11 +7,11 @@
 #include <memory>
 #include <sstream>
 
-#include "analysis/atomic_file.hpp"
-#include "analysis/file_guard.hpp"
-#include "analysis/json_text.hpp"
-#include "analysis/output_folder.hpp"
-#include "analysis/input_error.hpp"
+#include "core/atomic_file.hpp"
+#include "core/file_guard.hpp"
+#include "core/json_text.hpp"
+#include "core/output_folder.hpp"
+#include "core/input_error.hpp"
 #include "reports/diff.hpp"
 #include "reports/results.hpp"
 #include "tools/cli/cli.hpp"

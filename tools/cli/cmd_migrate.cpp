@@ -11,9 +11,9 @@
 #include <regex>
 #include <sstream>
 
-#include "analysis/atomic_file.hpp"
-#include "analysis/file_guard.hpp"
-#include "analysis/input_error.hpp"
+#include "core/atomic_file.hpp"
+#include "core/file_guard.hpp"
+#include "core/input_error.hpp"
 #include "tools/cli/cli.hpp"
 
 namespace blue::cli {

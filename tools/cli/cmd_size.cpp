@@ -7,10 +7,10 @@
 #include <optional>
 #include <thread>
 
-#include "analysis/atomic_file.hpp"
-#include "analysis/json_text.hpp"
-#include "analysis/output_folder.hpp"
-#include "analysis/input_error.hpp"
+#include "core/atomic_file.hpp"
+#include "core/json_text.hpp"
+#include "core/output_folder.hpp"
+#include "core/input_error.hpp"
 #include "tools/cli/cli.hpp"
 #include "tools/cli/design_option.hpp"
 #include "tools/cli/sizing/search.hpp"

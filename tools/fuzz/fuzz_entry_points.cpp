@@ -12,8 +12,8 @@
 #include "analysis/design/design.hpp"
 #include "analysis/design/expression.hpp"
 #include "analysis/identify/bench_log.hpp"
-#include "analysis/input_error.hpp"
-#include "analysis/units.hpp"
+#include "core/input_error.hpp"
+#include "core/units.hpp"
 #include "meshes/io/read_mesh.hpp"
 
 namespace blue::fuzz {

@@ -1,11 +1,11 @@
 #include "topopt/output/history_writer.hpp"
-#include "analysis/json_text.hpp"
+#include "core/json_text.hpp"
 
 #include <cmath>
 #include <cstdio>
 #include <ostream>
 
-#include "analysis/atomic_file.hpp"
+#include "core/atomic_file.hpp"
 
 namespace blue::topopt {
 

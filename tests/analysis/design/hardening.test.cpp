@@ -13,8 +13,8 @@
 
 #include "analysis/design/design.hpp"
 #include "analysis/design/expression.hpp"
-#include "analysis/input_error.hpp"
-#include "analysis/units.hpp"
+#include "core/input_error.hpp"
+#include "core/units.hpp"
 
 namespace fs = std::filesystem;
 using Catch::Matchers::Contains;

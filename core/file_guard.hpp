@@ -26,8 +26,8 @@
 #include <string>
 #include <string_view>
 
-#include "analysis/input_error.hpp"
-#include "analysis/utf8.hpp"
+#include "core/input_error.hpp"
+#include "core/utf8.hpp"
 
 namespace blue {
 

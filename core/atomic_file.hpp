@@ -14,8 +14,8 @@
 #include <string>
 #include <string_view>
 
-#include "analysis/file_guard.hpp"
-#include "analysis/input_error.hpp"
+#include "core/file_guard.hpp"
+#include "core/input_error.hpp"
 
 namespace blue {
 
