@@ -1,4 +1,4 @@
-// Tests of analysis/file_guard.hpp and the write rule of analysis/atomic_file.hpp: what is not
+// Tests of core/file_guard.hpp and the write rule of core/atomic_file.hpp: what is not
 // a regular file is never read nor replaced; a link the user names is written through. Every
 // special file is made in a temporary folder; /dev/null and /dev/zero are only stat'ed.
 #include "core/file_guard.hpp"

@@ -1,4 +1,4 @@
-// Tests of analysis/output_folder.hpp: an output folder replaced as one set, entries blue did
+// Tests of core/output_folder.hpp: an output folder replaced as one set, entries blue did
 // not write carried over, stale staging folders removed, and a second run on the folder refused.
 #include "core/output_folder.hpp"
 
@@ -104,10 +104,12 @@ TEST_CASE("output_folder: a staging folder left by a killed run is removed by th
 TEST_CASE("output_folder: a second run on the same folder is refused while the first holds it",
           "[analysis][output_folder][hardening]") {
   const fs::path root = scratch("lock");
-  OutputFolder first(root / "review", "--out", "check");
-  CHECK_THROWS_WITH(OutputFolder(root / "review", "--out", "size"),
-                    Contains("--out") && Contains("another blue run is writing this folder"));
-  first.commit();
+  {
+    OutputFolder first(root / "review", "--out", "check");
+    CHECK_THROWS_WITH(OutputFolder(root / "review", "--out", "size"),
+                      Contains("--out") && Contains("another blue run is writing this folder"));
+    first.commit();
+  }  // the run ends: the lock is released
   CHECK_NOTHROW(OutputFolder(root / "review", "--out", "size"));  // free again
   fs::remove_all(root);
 }

@@ -163,7 +163,7 @@ TEST_CASE("blue --json: bytes that are not UTF-8 in --joint, a --set path, a CSV
   std::ofstream(d / "latin1.yaml") << text;
   r = run_blue({"check", (d / "latin1.yaml").string(), "--out", (d / "review").string(), "--quiet"});
   CHECK(r.code == 2);
-  CHECK_THAT(r.err, Contains("latin1.yaml: not UTF-8 at line 8, column 20 (byte 0xE9)"));
+  CHECK_THAT(r.err, Contains("latin1.yaml: not UTF-8 at line 8, column 21 (byte 0xE9)"));
   CHECK_FALSE(fs::exists(d / "review"));
 }
 

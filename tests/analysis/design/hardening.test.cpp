@@ -104,7 +104,7 @@ TEST_CASE("design: a byte that is not UTF-8 is refused with its line, column and
   // A Latin-1 e-acute (0xE9) in a comment of the design's name line (line 8).
   const std::string latin1 = embedded_with("  name: BLUE", "  name: BLUE   # caf\xE9");
   CHECK_THAT(error_of([&] { (void)load_design_text(latin1, "l1.yaml"); }),
-             Contains("l1.yaml") && Contains("not UTF-8 at line 8, column 20 (byte 0xE9)"));
+             Contains("l1.yaml") && Contains("not UTF-8 at line 8, column 21 (byte 0xE9)"));
 }
 
 TEST_CASE("design: maps nested 100 or 20,000 levels deep are refused naming the depth limit, not 'bad file'",
