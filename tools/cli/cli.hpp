@@ -58,7 +58,7 @@ void register_diff(CLI::App& app, Cli& cli);      // blue diff (two designs or t
 
 /// A file the user names as an output (`blue init FILE`, `blue migrate OLD NEW`, `--stl`,
 /// `--stress-csv`, `blue export urdf|mjcf FILE`), checked before any work by the one write
-/// rule (analysis/file_guard.hpp): a device node, FIFO, folder, socket, dangling link or link
+/// rule (core/file_guard.hpp): a device node, FIFO, folder, socket, dangling link or link
 /// loop there is refused (InputError naming the path and what it is); a symbolic link to a
 /// regular file is written through (the link stays). With `require_new`, an existing file is
 /// refused unless `force`: the one --force rule of every subcommand. Returns the path to write.

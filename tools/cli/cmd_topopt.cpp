@@ -212,7 +212,7 @@ void run_topopt(const TopoptArgs& a, Cli& cli) {
   if (!a.stl.empty()) require_writable_dir(fs::path(a.stl).parent_path(), "--stl");
   if (!a.stress_csv.empty()) require_writable_dir(fs::path(a.stress_csv).parent_path(), "--stress-csv");
   // Files the user names: a device, FIFO or folder there is refused now, before the solve; a
-  // symbolic link to a regular file is written through (the rule of analysis/file_guard.hpp).
+  // symbolic link to a regular file is written through (the rule of core/file_guard.hpp).
   const std::string stl_target = a.stl.empty() ? std::string() : user_output_file(a.stl, "--stl");
   const std::string stress_target = a.stress_csv.empty() ? std::string() : user_output_file(a.stress_csv, "--stress-csv");
   require(std::isfinite(a.stress_q) && a.stress_q > 0 && a.stress_q <= o.penal, "--stress-exponent", a.stress_q, "",
