@@ -34,6 +34,9 @@ struct Options {
   /// Shared by the runs of one `blue size`, `--assumptions` or `blue diff`, and across runs
   /// when the cache has a folder (`blue check --cache DIR`). Thread-safe.
   StageCache* cache = nullptr;
+  /// Read `tests:` bench logs that lie outside the design file's folder (`--allow-outside-logs`).
+  /// Default false: such a log is refused (exit 2) naming where it resolves to.
+  bool allow_outside_logs = false;
 };
 
 /// One progress event. The pipeline sends stage_started and stage_finished for every stage,
@@ -59,7 +62,7 @@ Run run_check(const design::Design& design, const Options& options = {}, const P
 
 /// Refuses (InputError) a design whose stages would read a file that is not there (a bench
 /// log of `tests:`), before anything runs or is written. run_check() calls it first.
-void check_input_files(const design::Design& design);
+void check_input_files(const design::Design& design, bool allow_outside_logs = false);
 
 /// Writes the files of a run into `dir` (which must exist), each atomically: shin.stl (the
 /// shin mesh), robot.urdf and robot.xml (MJCF). Returns the file names written.

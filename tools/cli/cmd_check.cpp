@@ -1,9 +1,11 @@
 // blue check: the whole pipeline on one design, then the table, the JSON or the report folder.
 #include <iostream>
 #include <memory>
+#include <optional>
 
 #include "core/atomic_file.hpp"
 #include "core/input_error.hpp"
+#include "core/output_folder.hpp"
 #include "reports/render.hpp"
 #include "tools/cli/cli.hpp"
 #include "tools/cli/design_option.hpp"
@@ -26,6 +28,7 @@ struct CheckArgs {
   double assumption_step = 10;  // [%]
   std::vector<std::string> assumptions_under;
   std::string cache;  // --cache DIR
+  bool allow_outside_logs = false;
 };
 
 }  // namespace
@@ -60,6 +63,9 @@ void register_check(CLI::App& app, Cli& cli) {
                   "Keep stage results in this folder (created if missing), keyed by the hash of each stage's "
                   "inputs and the tool version, and reuse them in later runs: the shin optimization is not run "
                   "again while the shin: and materials: sections are unchanged");
+  sub->add_flag("--allow-outside-logs", args->allow_outside_logs,
+                "Read the design's tests: bench logs also when they lie outside the design file's folder "
+                "(default: refused, exit 2; links are followed to decide)");
   add_set_option(sub, args->set);
   sub->footer(
       "Examples:\n"
@@ -75,11 +81,21 @@ void register_check(CLI::App& app, Cli& cli) {
     if (!args->assumptions_under.empty() && !args->assumptions)
       throw InputError("--assumptions-under needs --assumptions");
     const design::Design design = load_design_with_overrides(args->design, args->set);
+    if (args->assumptions) {  // bad --assumption-step / --assumptions-under: exit 2 before any work
+      check::RegisterOptions ro;
+      ro.step = args->assumption_step / 100;
+      ro.only_under = args->assumptions_under;
+      check::check_register_options(design, ro);
+    }
     check::Options options;
     options.quiet = args->quiet;
     options.topopt = args->topopt == "3d" ? check::TopoptMode::three_d : check::TopoptMode::two_d;
-    check::check_input_files(design);  // before --out is created: a bad design leaves nothing behind
-    if (!args->out.empty()) require_writable_dir(args->out, "--out", /*create=*/true);
+    options.allow_outside_logs = args->allow_outside_logs;
+    check::check_input_files(design, options.allow_outside_logs);  // before --out is created: a bad design leaves nothing behind
+    // The output folder is locked now (a second run on it is refused before any work) and
+    // written as one set: a staging folder beside it, swapped in at the end.
+    std::optional<OutputFolder> folder;
+    if (!args->out.empty()) folder.emplace(args->out, "--out", "check");
 
     // The stage cache: in memory for the runs of --assumptions, and in the --cache folder.
     std::unique_ptr<check::StageCache> cache;
@@ -114,11 +130,13 @@ void register_check(CLI::App& app, Cli& cli) {
       }
     }
 
-    // 3) Render and write: report files first (rendered in memory, then each written
-    //    atomically), then the artifacts.
-    if (!args->out.empty()) {
-      std::vector<std::string> written = reports::write_report_folder(run, args->out);
-      for (const std::string& f : check::write_artifacts(run, args->out)) written.push_back(f);
+    // 3) Render and write: report files first (rendered in memory), then the artifacts, all
+    //    into the staging folder, which then replaces the output folder in one step.
+    if (folder) {
+      const std::string staging = folder->staging().string();
+      std::vector<std::string> written = reports::write_report_folder(run, staging);
+      for (const std::string& f : check::write_artifacts(run, staging)) written.push_back(f);
+      folder->commit();
       progress(args->quiet, "wrote " + std::to_string(written.size()) + " files into " + args->out +
                                 " (open " + args->out + "/report.html)");
     }
