@@ -196,11 +196,14 @@ UnitDef parse_unit(const std::string& unit_in, std::string_view text, const Dime
     } else if (j < unit.size() && unit[j] == '-') {
       throw InputError("malformed unit '" + unit_in + "' in '" + std::string(text) + "'");
     }
-    if (temperatures().count(sym) && sym != "C")
+    // Inside a compound unit, K is a temperature difference (thermal resistance "K/W"); the
+    // affine scales (degC, degF) stand alone only.
+    if (temperatures().count(sym) && sym != "C" && sym != "K")
       throw InputError("temperature unit '" + sym + "' must stand alone, in '" + std::string(text) + "'");
+    static const UnitDef kelvin_difference{1.0, dim::temperature};
     auto it = table().find(sym);
-    if (it == table().end()) unknown_unit(sym, text, sym == unit && power == 1 ? expected : nullptr);
-    const UnitDef& u = it->second;
+    if (sym != "K" && it == table().end()) unknown_unit(sym, text, sym == unit && power == 1 ? expected : nullptr);
+    const UnitDef& u = sym == "K" ? kelvin_difference : it->second;
     const int p = divide ? -power : power;
     result.factor *= std::pow(u.factor, p);
     for (int a = 0; a < 6; ++a) result.dim.e[a] += u.dim.e[a] * p;
@@ -255,6 +258,8 @@ const Dimension none = make(0, 0, 0), length = make(1, 0, 0), area = make(2, 0, 
 }  // namespace dim
 
 std::string describe(const Dimension& d) {
+  static const Dimension speed_constant = dim::angular_velocity / dim::voltage;       // rpm/V
+  static const Dimension thermal_resistance = dim::temperature / dim::power;         // K/W
   static const std::vector<std::pair<const Dimension*, const char*>> names = {
       {&dim::none, "dimensionless number"}, {&dim::length, "length"}, {&dim::area, "area"},
       {&dim::volume, "volume"}, {&dim::mass, "mass"}, {&dim::time, "time"}, {&dim::angle, "angle"},
@@ -266,7 +271,8 @@ std::string describe(const Dimension& d) {
       {&dim::temperature, "temperature"}, {&dim::inertia, "moment of inertia"},
       {&dim::rotational_stiffness, "rotational stiffness"}, {&dim::rotational_damping, "rotational damping"},
       {&dim::torque_constant, "torque constant"}, {&dim::back_emf_constant, "back-EMF constant"},
-      {&dim::force_per_length, "force per length"}};
+      {&dim::force_per_length, "force per length"}, {&speed_constant, "speed constant (KV)"},
+      {&thermal_resistance, "thermal resistance"}};
   for (const auto& [dd, n] : names)
     if (*dd == d) return std::string(n) + " (" + d.to_string() + ")";
   return "quantity in " + d.to_string();

@@ -47,6 +47,7 @@ GearMotorRating pololu_37d(const Pololu37d& p, double volts) {
   r.stall_torque = p.stall_kgmm * kKgMm;
   r.stall_current = v24 ? 3.0 : 5.5;
   r.continuous_current = 0.25 * r.stall_current;
+  r.continuous_current_basis = "fallback: 25 % of the stall current (rule of thumb, no thermal data published)";
   r.rotor_inertia = 3.0e-6;
   r.inductance = v24 ? 2.0e-3 : 0.5e-3;
   r.assumptions = {
@@ -117,7 +118,110 @@ const GearMotorRating& find_motor(const std::string& name, const std::string& wh
   throw InputError(s.str());
 }
 
+double winding_resistance_at(const ThermalModel& t, double temperature) {
+  return t.winding_resistance * (1.0 + kCopperTemperatureCoefficient * (temperature - t.reference_temperature));
+}
+
+double thermal_continuous_current(const ThermalModel& t, const std::string& where) {
+  const std::string f = where + ".";
+  require(std::isfinite(t.winding_resistance) && t.winding_resistance > 0, f + "winding_resistance",
+          t.winding_resistance, "ohm", "must be > 0");
+  require(std::isfinite(t.thermal_resistance) && t.thermal_resistance > 0, f + "thermal_resistance",
+          t.thermal_resistance, "K/W", "must be > 0");
+  require(std::isfinite(t.time_constant) && t.time_constant > 0, f + "time_constant", t.time_constant, "s",
+          "must be > 0");
+  require(std::isfinite(t.ambient_temperature) && t.ambient_temperature > 0, f + "ambient_temperature",
+          t.ambient_temperature, "K", "must be above absolute zero");
+  require(std::isfinite(t.max_winding_temperature) && t.max_winding_temperature > t.ambient_temperature,
+          f + "max_winding_temperature", t.max_winding_temperature, "K", "must be above the ambient temperature");
+  require(std::isfinite(t.power_factor) && t.power_factor > 0, f + "power_factor", t.power_factor, "", "must be > 0");
+  // I_cont = sqrt((T_max - T_amb) / (R_th k_p R(T_max)))
+  const double r_hot = winding_resistance_at(t, t.max_winding_temperature);
+  require(r_hot > 0, f + "reference_temperature", t.reference_temperature, "K",
+          "gives a non-positive winding resistance at the maximum winding temperature");
+  return std::sqrt((t.max_winding_temperature - t.ambient_temperature) / (t.thermal_resistance * t.power_factor * r_hot));
+}
+
+double thermal_time_to_max(const ThermalModel& t, double current) {
+  // ΔT(t) = R_th P (1 - exp(-t/τ)) reaches T_max - T_amb at t = -τ ln(1 - ΔT_max / (R_th P)),
+  // with P at the hot resistance (conservative: the winding is at T_max only at the end).
+  const double p = t.power_factor * winding_resistance_at(t, t.max_winding_temperature) * current * current;
+  const double x = (t.max_winding_temperature - t.ambient_temperature) / (t.thermal_resistance * p);
+  if (!(x < 1.0)) return std::numeric_limits<double>::infinity();
+  return -t.time_constant * std::log(1.0 - x);
+}
+
+std::string DcMotor::continuous_current_model() const {
+  std::ostringstream s;
+  s.precision(4);
+  if (thermal) {
+    s << "thermal model (steady state, first order): I_cont = sqrt((T_max - T_amb) / (R_th k_p R(T_max))), "
+         "R(T) = R_ref (1 + 0.00393/K (T - T_ref)) (copper, IEC 60028); R_ref = "
+      << thermal->winding_resistance << " ohm at " << thermal->reference_temperature - 273.15 << " degC, R_th = "
+      << thermal->thermal_resistance << " K/W, tau_th = " << thermal->time_constant << " s, T_amb = "
+      << thermal->ambient_temperature - 273.15 << " degC, T_max = " << thermal->max_winding_temperature - 273.15
+      << " degC, k_p = " << thermal->power_factor;
+    if (!thermal->source.empty()) s << "; " << thermal->source;
+    return s.str();
+  }
+  return continuous_current_basis.empty() ? std::string("stated") : continuous_current_basis;
+}
+
+namespace {
+
+// The brushless motor's DC-equivalent (header comment): ke, kt as stated, R = √3 R_ph.
+DcMotor derive_bldc(const GearMotorRating& r) {
+  const std::string f = "motor '" + r.name + "'.";
+  require(std::isfinite(r.torque_constant) && r.torque_constant > 0, f + "torque_constant", r.torque_constant, "N*m/A",
+          "must be > 0 (per ampere of q-axis current amplitude)");
+  require(std::isfinite(r.back_emf_constant) && r.back_emf_constant > 0, f + "back_emf_constant",
+          r.back_emf_constant, "V*s/rad", "must be > 0 (give kv or back_emf_constant)");
+  require(std::isfinite(r.phase_resistance) && r.phase_resistance > 0, f + "phase_resistance", r.phase_resistance,
+          "ohm", "must be > 0");
+  require(std::isfinite(r.phase_inductance) && r.phase_inductance >= 0, f + "phase_inductance", r.phase_inductance,
+          "H", "must be >= 0");
+  require(r.pole_pairs >= 1, f + "pole_pairs", r.pole_pairs, "", "must be >= 1");
+  require(std::isfinite(r.rotor_inertia) && r.rotor_inertia >= 0, f + "rotor_inertia", r.rotor_inertia, "kg*m^2",
+          "must be >= 0");
+  if (r.winding_convention != "phase" && r.winding_convention != "line_to_line")
+    throw InputError(f + "winding_convention = '" + r.winding_convention +
+                     "': must be phase or line_to_line (the convention the resistance and inductance are stated in)");
+  const double to_phase = r.winding_convention == "line_to_line" ? 0.5 : 1.0;  // wye: R_ll = 2 R_ph
+  DcMotor m;
+  m.name = r.name;
+  m.type = "bldc";
+  m.torque_constant = r.torque_constant;
+  m.back_emf_constant = r.back_emf_constant;
+  m.resistance = std::sqrt(3.0) * to_phase * r.phase_resistance;  // V_bus >= √3 R_ph i_q + ke ω
+  m.inductance = std::sqrt(3.0) * to_phase * r.phase_inductance;
+  m.rotor_inertia = r.rotor_inertia;
+  m.gear_ratio = 1.0;  // no internal gearbox
+  m.gear_efficiency = 1.0;
+  m.no_load_current = 0.0;
+  m.pole_pairs = r.pole_pairs;
+  m.thermal = r.thermal;
+  if (m.thermal) {
+    if (!std::isfinite(m.thermal->winding_resistance)) m.thermal->winding_resistance = to_phase * r.phase_resistance;
+    m.thermal->power_factor = 1.5;  // P = (3/2) R_ph i_q²
+    m.continuous_current = thermal_continuous_current(*m.thermal, "motor '" + r.name + "'.thermal");
+    m.continuous_current_basis = "thermal model";
+  } else {
+    require(std::isfinite(r.continuous_current) && r.continuous_current > 0, f + "continuous_current",
+            r.continuous_current, "A", "must be > 0 (or give the thermal model: motor.thermal)");
+    m.continuous_current = r.continuous_current;
+    m.continuous_current_basis = r.continuous_current_basis.empty() ? "stated" : r.continuous_current_basis;
+  }
+  m.stall_current = NAN;
+  m.rated_voltage = NAN;
+  return m;
+}
+
+}  // namespace
+
 DcMotor derive_motor(const GearMotorRating& r) {
+  if (r.type == "bldc") return derive_bldc(r);
+  if (r.type != "dc_gear")
+    throw InputError("motor '" + r.name + "'.type = '" + r.type + "': must be dc_gear or bldc");
   const std::string f = "motor '" + r.name + "'.";
   require(std::isfinite(r.rated_voltage) && r.rated_voltage > 0, f + "rated_voltage", r.rated_voltage, "V", "must be > 0");
   require(std::isfinite(r.gear_ratio) && r.gear_ratio >= 1, f + "gear_ratio", r.gear_ratio, "", "must be >= 1");
@@ -126,8 +230,9 @@ DcMotor derive_motor(const GearMotorRating& r) {
   require(std::isfinite(r.stall_current) && r.stall_current > 0, f + "stall_current", r.stall_current, "A", "must be > 0");
   require(std::isfinite(r.no_load_current) && r.no_load_current >= 0 && r.no_load_current < r.stall_current,
           f + "no_load_current", r.no_load_current, "A", "must be >= 0 and below the stall current");
-  require(std::isfinite(r.continuous_current) && r.continuous_current > 0, f + "continuous_current",
-          r.continuous_current, "A", "must be > 0");
+  if (!r.thermal)
+    require(std::isfinite(r.continuous_current) && r.continuous_current > 0, f + "continuous_current",
+            r.continuous_current, "A", "must be > 0 (or give the thermal model: motor.thermal)");
   require(std::isfinite(r.rotor_inertia) && r.rotor_inertia >= 0, f + "rotor_inertia", r.rotor_inertia, "kg*m^2", "must be >= 0");
   require(std::isfinite(r.inductance) && r.inductance >= 0, f + "inductance", r.inductance, "H", "must be >= 0");
   DcMotor m;
@@ -145,6 +250,16 @@ DcMotor derive_motor(const GearMotorRating& r) {
   m.continuous_current = r.continuous_current;
   m.stall_current = r.stall_current;
   m.rated_voltage = r.rated_voltage;
+  m.continuous_current_basis = r.continuous_current_basis;
+  if (r.thermal) {
+    // The thermal model replaces the stated (or rule-of-thumb) continuous current; its winding
+    // resistance defaults to the datasheet-derived R = V / I_stall.
+    m.thermal = r.thermal;
+    if (!std::isfinite(m.thermal->winding_resistance)) m.thermal->winding_resistance = m.resistance;
+    m.thermal->power_factor = 1.0;
+    m.continuous_current = thermal_continuous_current(*m.thermal, "motor '" + r.name + "'.thermal");
+    m.continuous_current_basis = "thermal model";
+  }
   return m;
 }
 
@@ -162,6 +277,20 @@ Driver l298n_driver(double supply_voltage) {
   d.drop_offset = 1.4;       // V: line through (1 A, 2.55 V) and (2 A, 3.7 V)
   d.drop_resistance = 1.15;  // Ω
   d.current_limit = 2.0;
+  return d;
+}
+
+Driver foc_driver(double bus_voltage, double peak_current, double continuous_current, double voltage_drop) {
+  Driver d;
+  d.type = "foc";
+  d.name = "FOC inverter";
+  d.source = "driver section of the design (current-controlled three-phase inverter, SVPWM)";
+  d.supply_voltage = bus_voltage;
+  d.peak_current = peak_current;
+  d.continuous_current = continuous_current;
+  d.current_limit = peak_current;
+  d.drop_offset = voltage_drop;
+  d.drop_resistance = 0.0;
   return d;
 }
 
@@ -193,7 +322,7 @@ void validate(const Actuator& a, const std::string& joint) {
 double current_for_torque(const Actuator& a, double joint_torque) { return joint_torque / a.torque_per_amp(); }
 
 double full_on_current(const Actuator& a, double joint_speed, int sign) {
-  const double emf = a.motor.torque_constant * a.reduction() * joint_speed;
+  const double emf = a.motor.ke() * a.reduction() * joint_speed;
   const double v = (sign >= 0 ? 1.0 : -1.0) * (a.driver.supply_voltage - a.driver.drop_offset);
   const double i = (v - emf) / (a.motor.resistance + a.driver.drop_resistance);
   return std::clamp(i, -a.driver.current_limit, a.driver.current_limit);
@@ -204,7 +333,7 @@ double envelope_torque(const Actuator& a, double joint_speed, int sign) {
 }
 
 double no_load_joint_speed(const Actuator& a) {
-  return (a.driver.supply_voltage - a.driver.drop_offset) / (a.motor.torque_constant * a.reduction());
+  return (a.driver.supply_voltage - a.driver.drop_offset) / (a.motor.ke() * a.reduction());
 }
 
 double stall_joint_torque(const Actuator& a) { return envelope_torque(a, 0.0, +1); }

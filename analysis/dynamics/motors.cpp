@@ -34,7 +34,7 @@ double envelope_speed_at(const Actuator& a, double torque) {
   const double i = current_for_torque(a, torque);
   if (i > a.driver.current_limit) return 0.0;
   const double w = (a.driver.supply_voltage - a.driver.drop_offset - (a.motor.resistance + a.driver.drop_resistance) * i) /
-                   (a.motor.torque_constant * a.reduction());
+                   (a.motor.ke() * a.reduction());
   return std::max(0.0, w);
 }
 
@@ -50,6 +50,8 @@ TrajectoryRun run_trajectory(const Model& model, const std::vector<Actuator>& ac
   opt.control_period = spec.control.period;
   opt.controlled = true;
   opt.gains = gains;
+  opt.joint_pd = spec.control.type == "joint_pd";
+  if (opt.joint_pd) opt.kp_joint = spec.control.kp, opt.kd_joint = spec.control.kd;
   opt.compensate_damping = spec.control.compensate_damping;
   opt.limit_stiffness = spec.robot.limit_stiffness;
   opt.limit_damping = spec.robot.limit_damping;
@@ -214,7 +216,10 @@ MotorVerdict motor_verdict(const Model& model, const std::vector<Actuator>& act,
   v.actuators = act;
   v.pole_dominant = spec.control.pole_dominant;
   v.pole_fast = spec.control.pole_fast;
-  v.gains = gains_from_poles(spec.control.pole_dominant, spec.control.pole_fast);
+  v.controller = spec.control.type;
+  if (spec.control.type == "computed_torque") v.gains = gains_from_poles(spec.control.pole_dominant, spec.control.pole_fast);
+  v.kp_joint = spec.control.kp;
+  v.kd_joint = spec.control.kd;
   v.motor_name = spec.motor.rating.name;
   v.motor_description = spec.motor.rating.description;
   v.motor_source = spec.motor.rating.source;
@@ -304,7 +309,7 @@ MotorVerdict motor_verdict(const Model& model, const std::vector<Actuator>& act,
     // and RMS current one continuous limit (reports show each once, with its equivalents).
     const std::string torque_cause = who + ": peak torque demand " + fmt(peak_tau, 4) +
                                      " N*m against the actuator's torque limit (stall torque through the reduction " +
-                                     fmt(stall, 4) + " N*m, driver peak current " + fmt(a.driver.peak_current, 4) + " A)";
+                                     fmt(stall, 4) + " N*m, " + a.driver.name + " peak current " + fmt(a.driver.peak_current, 4) + " A)";
     const std::string torque_action = "raise the actuator's torque (reduction, motor, driver current) or lower the demand";
     const std::string cont_cause = who + ": RMS torque demand " + fmt(rms_tau, 4) + " N*m against the continuous torque " +
                                    fmt(cont, 4) + " N*m (motor and driver continuous current)";
@@ -316,7 +321,10 @@ MotorVerdict motor_verdict(const Model& model, const std::vector<Actuator>& act,
     };
     Check c = make_check(id + "peak_torque", who + ": peak joint torque vs stall torque through the reduction", peak_tau,
                          stall, "N*m", Sense::at_most, 0.1);
-    c.basis = "inverse dynamics (RNEA + β q̇) along the reference; DC motor at the supply voltage through N = N_gear N_belt";
+    c.basis = std::string("inverse dynamics (RNEA + β q̇) along the reference; ") +
+              (a.motor.type == "bldc" ? "brushless motor (q-axis DC equivalent) at the bus voltage"
+                                      : "DC motor at the supply voltage") +
+              " through N = N_gear N_belt";
     c.equation = "max|τ| <= η N kφ min(I_lim, (Vs - V0) / (R + r_d))";
     c.inputs = motor_inputs;
     c.notes.push_back("governing trajectory: " + peak_tau_run);
@@ -325,7 +333,8 @@ MotorVerdict motor_verdict(const Model& model, const std::vector<Actuator>& act,
 
     c = make_check(id + "rms_torque", who + ": RMS joint torque vs continuous torque", rms_tau, cont, "N*m",
                    Sense::at_most, 0.1);
-    c.basis = "thermal: RMS current within the motor's continuous rating and the driver's DC rating";
+    c.basis = "thermal: RMS current within the motor's continuous current (" + a.motor.continuous_current_model() +
+              ") and the " + a.driver.name + " continuous rating";
     c.equation = "RMS τ <= η N kφ min(I_cont,motor, I_DC,driver)";
     c.inputs = {q_("η N kφ", Kt, "N*m/A"), q_("I_cont,motor", a.motor.continuous_current, "A"),
                 q_("I_DC,driver", a.driver.continuous_current, "A")};
@@ -335,16 +344,18 @@ MotorVerdict motor_verdict(const Model& model, const std::vector<Actuator>& act,
 
     c = make_check(id + "peak_speed", who + ": peak joint speed vs no-load speed at the supply", peak_w * kRpm,
                    w_nl * kRpm, "rpm", Sense::at_most, 0.1);
-    c.basis = "back-EMF limit of the DC motor through the reduction";
-    c.equation = "max|q̇d| <= (Vs - V0) / (kφ N)";
-    c.inputs = {q_("Vs - V0", a.driver.supply_voltage - a.driver.drop_offset, "V"), q_("kφ", a.motor.torque_constant, "N*m/A"),
+    c.basis = a.driver.type == "foc" ? "back-EMF limit of the motor at the FOC inverter's voltage limit (SVPWM: line-to-line "
+                                       "amplitude up to the bus voltage) through the reduction"
+                                     : "back-EMF limit of the DC motor through the reduction";
+    c.equation = "max|q̇d| <= (Vs - V0) / (ke N)";
+    c.inputs = {q_("Vs - V0", a.driver.supply_voltage - a.driver.drop_offset, "V"), q_("ke", a.motor.ke(), "V*s/rad"),
                 q_("N", a.reduction(), "")};
     c.notes.push_back("governing trajectory: " + peak_w_run);
     v.checks.push_back(c);
 
     c = make_check(id + "envelope", who + ": operating points inside the torque-speed envelope",
                    std::isfinite(env) ? env : 1e6, 1.0, "", Sense::at_most, 0.1);
-    c.basis = "steady-state DC motor line at the supply voltage minus the L298N drop, clipped at the current limit";
+    c.basis = "steady-state motor line at the supply voltage minus the " + a.driver.name + " drop, clipped at the current limit";
     c.equation = "max over t of τ(t) / τ_envelope(q̇(t)) <= 1";
     c.inputs = motor_inputs;
     c.notes.push_back("governing trajectory: " + env_run);
@@ -353,7 +364,7 @@ MotorVerdict motor_verdict(const Model& model, const std::vector<Actuator>& act,
     v.checks.push_back(c);
 
     const double peak_i = current_for_torque(a, peak_tau), rms_i = current_for_torque(a, rms_tau);
-    c = make_check(id + "peak_current", who + ": peak motor current vs L298N peak current", peak_i,
+    c = make_check(id + "peak_current", who + ": peak motor current vs " + a.driver.name + " peak current", peak_i,
                    a.driver.peak_current, "A", Sense::at_most, 0.1);
     c.basis = a.driver.source;
     c.equation = "max|i| = max|τ| / (η N kφ) <= I_peak,driver";
@@ -364,7 +375,8 @@ MotorVerdict motor_verdict(const Model& model, const std::vector<Actuator>& act,
     const double i_cont = std::min(a.motor.continuous_current, a.driver.continuous_current);
     c = make_check(id + "rms_current", who + ": RMS motor current vs continuous rating", rms_i, i_cont, "A",
                    Sense::at_most, 0.1);
-    c.basis = "motor: " + v.motor_source + "; driver: L298 DC rating";
+    c.basis = "motor: " + v.motor_source + " (continuous current: " + a.motor.continuous_current_model() + "); driver: " +
+              a.driver.name + " continuous rating";
     c.equation = "RMS i <= min(I_cont,motor, I_DC,driver)";
     c.inputs = {q_("RMS τ", rms_tau, "N*m"), q_("η N kφ", Kt, "N*m/A")};
     set_cause(c, id + "continuous_torque", cont_cause, cont_action);
@@ -388,10 +400,15 @@ MotorVerdict motor_verdict(const Model& model, const std::vector<Actuator>& act,
 
     c = make_check(id + "tracking_error", who + ": closed-loop tracking error with voltage/current limits", err * kDeg,
                    spec.control.tracking_tolerance * kDeg, "deg", Sense::at_most, 0.0);
-    c.basis = "feedback linearization (computed torque), kp, kd from the control poles; motor saturation applied";
     c.equation = "max|q - qd| <= tolerance";
-    c.inputs = {q_("kp", v.gains.kp, "1/s^2"), q_("kd", v.gains.kd, "1/s"),
-                q_("saturated share", satf, "")};
+    if (spec.control.type == "joint_pd") {
+      c.basis = "joint PD with inverse-dynamics feed-forward along the reference; motor saturation applied";
+      c.inputs = {q_("kp", spec.control.kp[j], "N*m/rad"), q_("kd", spec.control.kd[j], "N*m*s/rad"),
+                  q_("saturated share", satf, "")};
+    } else {
+      c.basis = "feedback linearization (computed torque), kp, kd from the control poles; motor saturation applied";
+      c.inputs = {q_("kp", v.gains.kp, "1/s^2"), q_("kd", v.gains.kd, "1/s"), q_("saturated share", satf, "")};
+    }
     c.notes.push_back("governing trajectory: " + err_run);
     if (satf > 0) c.notes.push_back("commands clipped during " + fmt(100 * satf, 3) + " % of " + satf_run);
     v.checks.push_back(c);
@@ -449,8 +466,23 @@ MotorVerdict run_motor_verdict(const design::Design& d, const std::vector<NamedI
       v.notes.push_back("motor.belt_stages gives a reduction of " + fmt(fb, 5) +
                         ", which differs from the transmission section's; the transmission section is used");
   }
-  v.notes.push_back("computed-torque control plus β q̇ (compensate_damping), and the rotor's reflected inertia "
-                    "N² J_m in D");
+  if (d.dynamics->control.type == "joint_pd")
+    v.notes.push_back("joint PD control with inverse-dynamics feed-forward along the reference (plus β q̇d with "
+                      "compensate_damping), and the rotor's reflected inertia N² J_m in D");
+  else
+    v.notes.push_back("computed-torque control plus β q̇ (compensate_damping), and the rotor's reflected inertia "
+                      "N² J_m in D");
+  for (const Actuator& a : b.actuators) {
+    if (a.motor.type != "bldc") continue;
+    // The d-axis voltage ω_e L i_q neglected by the DC-equivalent model, at the no-load speed and peak current.
+    const double w_m = no_load_joint_speed(a) * a.reduction();
+    const double x = a.motor.pole_pairs * w_m * (a.motor.inductance / std::sqrt(3.0)) * a.driver.current_limit;
+    v.notes.push_back("brushless motor " + a.motor.name + ": modelled as its q-axis DC equivalent (V_bus >= √3 R_ph i_q + "
+                      "ke ω, τ = kt i_q, i_d = 0); the neglected d-axis voltage p ω L_ph i_q at no-load speed and the "
+                      "peak current is " + fmt(x, 3) + " V against a phase voltage limit of " +
+                      fmt((a.driver.supply_voltage - a.driver.drop_offset) / std::sqrt(3.0), 3) + " V");
+    break;
+  }
   v.notes.push_back("the model pins the base body (" + d.dynamics->robot.base_body + ") only: in every trajectory the "
                     "far end of the chain carries no ground reaction, so the joints near the base lift the whole "
                     "robot (single support, a worst case for motions a real robot would do in double support)");
@@ -500,12 +532,18 @@ nlohmann::json series(long s, int stride, Get get) {
 nlohmann::json to_json(const MotorVerdict& v, int max_points) {
   using nlohmann::json;
   json j;
-  j["kp"] = v.gains.kp;
-  j["kd"] = v.gains.kd;
-  j["kp_unit"] = "1/s^2";
-  j["kd_unit"] = "1/s";
-  j["poles_rad_s"] = {v.pole_dominant, v.pole_fast};
-  j["settling_time_s"] = v.gains.settling_time;
+  j["controller"] = v.controller;
+  if (v.controller == "joint_pd") {
+    j["kp_N_m_per_rad"] = std::vector<double>(v.kp_joint.data(), v.kp_joint.data() + v.kp_joint.size());
+    j["kd_N_m_s_per_rad"] = std::vector<double>(v.kd_joint.data(), v.kd_joint.data() + v.kd_joint.size());
+  } else {
+    j["kp"] = v.gains.kp;
+    j["kd"] = v.gains.kd;
+    j["kp_unit"] = "1/s^2";
+    j["kd_unit"] = "1/s";
+    j["poles_rad_s"] = {v.pole_dominant, v.pole_fast};
+    j["settling_time_s"] = v.gains.settling_time;
+  }
   j["motor"] = {{"name", v.motor_name}, {"description", v.motor_description}, {"source", v.motor_source}};
   if (!v.actuators.empty()) {
     const Actuator& a = v.actuators[0];
@@ -516,6 +554,17 @@ nlohmann::json to_json(const MotorVerdict& v, int max_points) {
     j["motor"]["rotor_inertia_kgm2"] = a.motor.rotor_inertia;
     j["motor"]["inductance_H"] = a.motor.inductance;
     j["motor"]["continuous_current_A"] = a.motor.continuous_current;
+    j["motor"]["type"] = a.motor.type;
+    j["motor"]["back_emf_constant_V_s_per_rad"] = a.motor.ke();
+    j["motor"]["continuous_current_model"] = a.motor.continuous_current_model();
+    if (a.motor.thermal) {
+      j["motor"]["thermal"] = {{"winding_resistance_ohm", a.motor.thermal->winding_resistance},
+                               {"reference_temperature_degC", a.motor.thermal->reference_temperature - 273.15},
+                               {"thermal_resistance_K_per_W", a.motor.thermal->thermal_resistance},
+                               {"time_constant_s", a.motor.thermal->time_constant},
+                               {"ambient_temperature_degC", a.motor.thermal->ambient_temperature - 273.15},
+                               {"max_winding_temperature_degC", a.motor.thermal->max_winding_temperature - 273.15}};
+    }
     j["driver"] = {{"name", a.driver.name},
                    {"source", a.driver.source},
                    {"supply_voltage_V", a.driver.supply_voltage},
@@ -540,6 +589,10 @@ nlohmann::json to_json(const MotorVerdict& v, int max_points) {
     e["stall_torque_Nm"] = stall_joint_torque(a);
     e["no_load_speed_rpm"] = no_load_joint_speed(a) * kRpm;
     e["continuous_torque_Nm"] = continuous_joint_torque(a);
+    e["continuous_torque_model"] = a.motor.continuous_current_model();
+    e["joint_no_load_speed_rad_s"] = no_load_joint_speed(a);
+    e["motor_type"] = a.motor.type;
+    e["driver_type"] = a.driver.type;
     e["reflected_inertia_kgm2"] = a.reflected_inertia();
     e["standing_deg"] = v.standing.size() ? v.standing[i] * kDeg : 0.0;
     e["static_hold_Nm"] = v.static_hold.size() ? v.static_hold[i] : 0.0;

@@ -1,6 +1,6 @@
 #pragma once
 /// The verdict on the motors: for every actuator, from the design's reference trajectories
-/// (hip sweep, squat, a sinusoid per joint), is the chosen gear motor + belt + L298N good
+/// (hip sweep, squat, a sinusoid per joint), is the chosen motor + belt + driver good
 /// enough? Also the paper's zero-input experiment from standing.
 ///
 /// Demands come from inverse dynamics along each reference (RNEA + β q̇d: the torque needed
@@ -78,7 +78,9 @@ struct EnvelopeCurve {
 /// Everything the motor verdict found.
 struct MotorVerdict {
   std::vector<Check> checks;              ///< ids motor.<joint>.<quantity>, joint order
-  Gains gains;                            ///< kp, kd computed from the poles
+  std::string controller = "computed_torque";  ///< control.type
+  Gains gains;                            ///< kp, kd computed from the poles (NaN for joint_pd)
+  Eigen::VectorXd kp_joint, kd_joint;     ///< joint_pd gains [N·m/rad], [N·m·s/rad] (empty otherwise)
   double pole_dominant = NAN, pole_fast = NAN;  ///< [rad/s]
   std::vector<std::string> joints;        ///< (n) names in q order
   std::vector<Actuator> actuators;        ///< (n)

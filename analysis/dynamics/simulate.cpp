@@ -52,9 +52,14 @@ double quasi_static_current(const Actuator& a, double V, double emf) {
   const double R = a.motor.resistance;
   const double iu = (V - emf) / R;
   const double vmax = a.driver.supply_voltage - a.driver.drop_offset - a.driver.drop_resistance * std::abs(iu);
-  if (std::abs(V) <= vmax) return iu;
-  const double s = V >= 0 ? 1.0 : -1.0;
-  return (s * (a.driver.supply_voltage - a.driver.drop_offset) - emf) / (R + a.driver.drop_resistance);
+  double i = iu;
+  if (std::abs(V) > vmax) {
+    const double s = V >= 0 ? 1.0 : -1.0;
+    i = (s * (a.driver.supply_voltage - a.driver.drop_offset) - emf) / (R + a.driver.drop_resistance);
+  }
+  // A FOC inverter regulates its current: it never exceeds the peak limit, braking included.
+  if (a.driver.type == "foc") i = std::clamp(i, -a.driver.current_limit, a.driver.current_limit);
+  return i;
 }
 
 // The plant as an odeint system: x = [q, v, (i), (θm, ωm)].
@@ -81,7 +86,7 @@ struct Plant {
   double motor_current(const State& x, int j, double* didt) const {
     const Actuator& a = act[j];
     const double wm = spring ? x[s_off() + n + j] : x[n + j];
-    const double emf = a.motor.torque_constant * a.reduction() * wm;
+    const double emf = a.motor.ke() * a.reduction() * wm;
     if (!opt.controlled) {
       if (didt) *didt = 0.0;
       return 0.0;
@@ -142,9 +147,19 @@ SimResult simulate(const Model& model, const std::vector<Actuator>& actuators, c
   require(opt.control_period > 0 && opt.control_period <= opt.duration, "control period", opt.control_period, "s",
           "must be > 0 and not longer than the simulation");
   if (opt.controlled && !traj) throw InputError("simulate: a controlled run needs a reference trajectory");
-  if (opt.controlled) {
+  if (opt.controlled && !opt.joint_pd) {
     require(std::isfinite(opt.gains.kp) && opt.gains.kp > 0, "kp", opt.gains.kp, "1/s^2", "must be > 0");
     require(std::isfinite(opt.gains.kd) && opt.gains.kd > 0, "kd", opt.gains.kd, "1/s", "must be > 0");
+  }
+  if (opt.controlled && opt.joint_pd) {
+    require_rows(opt.kp_joint, n, "kp (joint PD)");
+    require_rows(opt.kd_joint, n, "kd (joint PD)");
+    for (int j = 0; j < n; ++j) {
+      require(std::isfinite(opt.kp_joint[j]) && opt.kp_joint[j] > 0, "kp of " + model.joint_names[j], opt.kp_joint[j],
+              "N*m/rad", "must be > 0");
+      require(std::isfinite(opt.kd_joint[j]) && opt.kd_joint[j] >= 0, "kd of " + model.joint_names[j], opt.kd_joint[j],
+              "N*m*s/rad", "must be >= 0");
+    }
   }
   const bool spring = actuators[0].series_stiffness > 0;
   for (const auto& a : actuators) {
@@ -198,12 +213,21 @@ SimResult simulate(const Model& model, const std::vector<Actuator>& actuators, c
     // current and voltage commands.
     sat.setZero();
     if (opt.controlled) {
-      crba_bias(model, dc, q, v);
       evaluate_reference(*traj, standing, t0, ref);
-      mu = ref.qdd - opt.gains.kp * (q - ref.q) - opt.gains.kd * (v - ref.qd);
-      tau_cmd.noalias() = dc.D * mu;
-      tau_cmd += dc.bias;
-      if (opt.compensate_damping) tau_cmd += model.damping.cwiseProduct(v);
+      if (opt.joint_pd) {
+        // Feed-forward: inverse dynamics along the reference; feedback: PD per joint.
+        crba_bias(model, dc, ref.q, ref.qd);
+        tau_cmd.noalias() = dc.D * ref.qdd;
+        tau_cmd += dc.bias;
+        if (opt.compensate_damping) tau_cmd += model.damping.cwiseProduct(ref.qd);
+        tau_cmd += opt.kp_joint.cwiseProduct(ref.q - q) + opt.kd_joint.cwiseProduct(ref.qd - v);
+      } else {
+        crba_bias(model, dc, q, v);
+        mu = ref.qdd - opt.gains.kp * (q - ref.q) - opt.gains.kd * (v - ref.qd);
+        tau_cmd.noalias() = dc.D * mu;
+        tau_cmd += dc.bias;
+        if (opt.compensate_damping) tau_cmd += model.damping.cwiseProduct(v);
+      }
       for (int j = 0; j < n; ++j) {
         const Actuator& a = actuators[j];
         double icmd = current_for_torque(a, tau_cmd[j]);
@@ -212,7 +236,7 @@ SimResult simulate(const Model& model, const std::vector<Actuator>& actuators, c
           sat[j] = 1;
         }
         const double wm = spring ? x[plant.s_off() + n + j] : v[j];
-        const double emf = a.motor.torque_constant * a.reduction() * wm;
+        const double emf = a.motor.ke() * a.reduction() * wm;
         plant.vcmd[j] = a.motor.resistance * icmd + emf;
         const double vmax = a.driver.supply_voltage - a.driver.drop_offset - a.driver.drop_resistance * std::abs(icmd);
         if (std::abs(plant.vcmd[j]) > vmax) sat[j] = 1;
@@ -235,7 +259,7 @@ SimResult simulate(const Model& model, const std::vector<Actuator>& actuators, c
         r.current(sample, j) = i;
         r.tau_motor(sample, j) = actuators[j].torque_per_amp() * i;
         const double wm = spring ? x[plant.s_off() + n + j] : v[j];
-        r.voltage(sample, j) = actuators[j].motor.resistance * i + actuators[j].motor.torque_constant *
+        r.voltage(sample, j) = actuators[j].motor.resistance * i + actuators[j].motor.ke() *
                                                                            actuators[j].reduction() * wm;
         r.saturated(sample, j) = sat[j];
       }

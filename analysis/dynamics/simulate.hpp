@@ -17,7 +17,8 @@
 /// Integrator: Boost.Odeint's controlled Dormand-Prince 5(4) (runge_kutta_dopri5 with the
 /// standard error control), restarted at every control tick because the input jumps there.
 ///
-/// Controller (BLUE paper, "Proposed control"): feedback linearization
+/// Controller, one of two (SimOptions::joint_pd): joint PD with feed-forward (below), or
+/// (BLUE paper, "Proposed control") feedback linearization
 ///   τ = D(q) (q̈d - kp e - kd ė) + C(q, q̇) q̇ + G(q) [+ β q̇],   e = q - qd
 /// with kp = p1 p2 and kd = p1 + p2 from the closed-loop poles -p1, -p2, i.e.
 /// s² + kd s + kp = (s + p1)(s + p2). The paper's poles 8 and 40 rad/s give kp = 320 s⁻²,
@@ -57,7 +58,12 @@ struct SimOptions {
   double duration = 1.0;           ///< [s]
   double control_period = 1e-3;    ///< [s]; also the sampling period of the recorded series
   bool controlled = true;          ///< false: zero input (motors open, i = 0)
-  Gains gains;                     ///< used when controlled
+  Gains gains;                     ///< computed torque: used when controlled and joint_pd is false
+  /// Joint PD with inverse-dynamics feed-forward instead of computed torque:
+  ///   τ = D(q_d) q̈_d + C(q_d, q̇_d) q̇_d + G(q_d) [+ β q̇_d] + kp (q_d - q) + kd (q̇_d - q̇)
+  bool joint_pd = false;
+  Eigen::VectorXd kp_joint;        ///< (n) [N·m/rad] > 0, joint_pd only
+  Eigen::VectorXd kd_joint;        ///< (n) [N·m·s/rad] >= 0, joint_pd only
   bool compensate_damping = true;  ///< add β q̇ to the control law
   bool electrical_dynamics = false;  ///< integrate L di/dt (needs L > 0)
   double limit_stiffness = 0.0;    ///< [N·m/rad]; 0 disables the joint limits

@@ -1,5 +1,6 @@
 #include "analysis/dynamics/spec.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <sstream>
 
@@ -12,6 +13,9 @@ using design::Bound;
 using design::DesignNode;
 
 namespace {
+
+const units::Dimension kSpeedConstant = units::dim::angular_velocity / units::dim::voltage;  // KV: rpm/V
+const units::Dimension kThermalResistance = units::dim::temperature / units::dim::power;    // K/W
 
 Eigen::Vector3d length3(const DesignNode& n, const std::string& key) {
   const std::vector<double> v = n.quantity_list(key, units::dim::length, Bound::any);
@@ -134,13 +138,86 @@ RobotSpec parse_robot(const DesignNode& r) {
   return s;
 }
 
+// `motor.thermal` (either motor type): the winding's first-order thermal model.
+ThermalModel parse_thermal(const DesignNode& t) {
+  t.expect_keys({"winding_resistance", "reference_temperature", "thermal_resistance", "time_constant",
+                 "ambient_temperature", "max_winding_temperature", "source"});
+  ThermalModel m;
+  if (t.has("winding_resistance")) m.winding_resistance = t.quantity("winding_resistance", units::dim::resistance);
+  m.reference_temperature = t.quantity_or("reference_temperature", units::dim::temperature, 298.15);
+  m.thermal_resistance = t.quantity("thermal_resistance", kThermalResistance);
+  m.time_constant = t.quantity("time_constant", units::dim::time);
+  m.ambient_temperature = t.quantity("ambient_temperature", units::dim::temperature);
+  m.max_winding_temperature = t.quantity("max_winding_temperature", units::dim::temperature);
+  if (!(m.max_winding_temperature > m.ambient_temperature))
+    t.fail("max_winding_temperature", "must be above ambient_temperature");
+  m.source = t.string_or("source", t.where());
+  return m;
+}
+
+// The keys of a motor map (the gear motor of `motor:` or of `robot.joints[i].motor`).
+const std::vector<std::string>& rating_keys() {
+  static const std::vector<std::string> k = {
+      "type", "model", "rated_voltage", "gear_ratio", "no_load_speed", "no_load_current", "stall_torque",
+      "stall_current", "continuous_current", "rotor_inertia", "inductance", "kv", "back_emf_constant",
+      "torque_constant", "phase_resistance", "phase_inductance", "winding_convention", "pole_pairs", "thermal"};
+  return k;
+}
+
+// A brushless motor (type: bldc) given by its constants in the design file.
+GearMotorRating parse_bldc(const DesignNode& m) {
+  for (const char* k : {"rated_voltage", "gear_ratio", "no_load_speed", "no_load_current", "stall_torque",
+                        "stall_current", "inductance"})
+    if (m.has(k))
+      m.fail(k, "only for type: dc_gear (a bldc motor is given by kv or back_emf_constant, torque_constant, "
+                "phase_resistance, phase_inductance, pole_pairs)");
+  GearMotorRating r;
+  r.type = "bldc";
+  r.name = m.string_or("model", "custom");
+  r.description = "brushless motor given by its constants in the design file";
+  r.source = m.where("type");
+  if (m.has("kv") == m.has("back_emf_constant"))
+    m.fail(m.has("kv") ? "back_emf_constant" : "kv",
+           "give exactly one of kv (rpm/V) and back_emf_constant (V*s/rad, line-to-line peak per rad/s)");
+  if (m.has("kv")) r.back_emf_constant = 1.0 / m.quantity("kv", kSpeedConstant);
+  else r.back_emf_constant = m.quantity("back_emf_constant", units::dim::back_emf_constant);
+  r.torque_constant = m.quantity("torque_constant", units::dim::torque_constant);
+  r.phase_resistance = m.quantity("phase_resistance", units::dim::resistance);
+  r.phase_inductance = m.quantity_or("phase_inductance", units::dim::inductance, 0.0, Bound::non_negative);
+  r.winding_convention = m.choice("winding_convention", {"phase", "line_to_line"});
+  r.pole_pairs = static_cast<int>(m.integer("pole_pairs", 1));
+  r.rotor_inertia = m.quantity_or("rotor_inertia", units::dim::inertia, 0.0, Bound::non_negative);
+  r.gear_ratio = 1.0;
+  if (m.has("continuous_current")) r.continuous_current = m.quantity("continuous_current", units::dim::current);
+  if (m.has("thermal")) r.thermal = parse_thermal(m.child("thermal"));
+  if (!m.has("thermal") && !m.has("continuous_current"))
+    m.fail("thermal", "a bldc motor needs its thermal model (motor.thermal) or a stated continuous_current");
+  if (m.has("thermal") && m.has("continuous_current"))
+    m.fail("continuous_current", "give the thermal model or a continuous current, not both");
+  return r;
+}
+
 // The gear motor of a `motor:` map (a catalogue `model:` with optional overrides of its
 // continuous current, rotor inertia and inductance, or `model: custom` with every datasheet
-// number), checked by derive_motor.
+// number), or a brushless motor (`type: bldc`), checked by derive_motor.
 GearMotorRating parse_rating(const DesignNode& m) {
   MotorSpec s;
-  const std::string model = m.string("model");
-  if (model == "custom") {
+  const std::string type = m.has("type") ? m.choice("type", {"dc_gear", "bldc"}) : std::string("dc_gear");
+  if (type == "bldc") {
+    const std::string model = m.string_or("model", "custom");
+    if (model != "custom")
+      m.fail("model", "'" + model + "' is not a brushless catalogue motor; with type: bldc give model: custom "
+                      "(or leave it out) and the motor's constants");
+    s.rating = parse_bldc(m);
+  } else {
+    for (const char* k : {"kv", "back_emf_constant", "phase_resistance", "phase_inductance", "winding_convention",
+                          "pole_pairs"})
+      if (m.has(k)) m.fail(k, "only for type: bldc (a dc_gear motor is given by its datasheet rating)");
+  }
+  const std::string model = type == "bldc" ? std::string("bldc") : m.string("model");
+  if (type == "bldc") {
+    // parsed above
+  } else if (model == "custom") {
     GearMotorRating& r = s.rating;
     r.name = "custom";
     r.description = "gear motor given by its datasheet numbers in the design file";
@@ -151,7 +228,13 @@ GearMotorRating parse_rating(const DesignNode& m) {
     r.no_load_current = m.quantity("no_load_current", units::dim::current, Bound::non_negative);
     r.stall_torque = m.quantity("stall_torque", units::dim::torque);
     r.stall_current = m.quantity("stall_current", units::dim::current);
-    r.continuous_current = m.quantity("continuous_current", units::dim::current);
+    if (m.has("thermal")) {
+      r.thermal = parse_thermal(m.child("thermal"));
+      if (m.has("continuous_current"))
+        m.fail("continuous_current", "give the thermal model or a continuous current, not both");
+    } else {
+      r.continuous_current = m.quantity("continuous_current", units::dim::current);
+    }
     r.rotor_inertia = m.quantity_or("rotor_inertia", units::dim::inertia, 0.0, Bound::non_negative);
     r.inductance = m.quantity_or("inductance", units::dim::inductance, 0.0, Bound::non_negative);
   } else {
@@ -163,8 +246,15 @@ GearMotorRating parse_rating(const DesignNode& m) {
     for (const char* k : {"rated_voltage", "gear_ratio", "no_load_speed", "no_load_current", "stall_torque",
                           "stall_current"})
       if (m.has(k)) m.fail(k, "only for model: custom (a catalogue motor's datasheet numbers are fixed)");
-    if (m.has("continuous_current"))
+    if (m.has("continuous_current")) {
       s.rating.continuous_current = m.quantity("continuous_current", units::dim::current);
+      s.rating.continuous_current_basis = "stated: " + m.where("continuous_current");
+    }
+    if (m.has("thermal")) {
+      if (m.has("continuous_current"))
+        m.fail("continuous_current", "give the thermal model or a continuous current, not both");
+      s.rating.thermal = parse_thermal(m.child("thermal"));
+    }
     if (m.has("rotor_inertia"))
       s.rating.rotor_inertia = m.quantity("rotor_inertia", units::dim::inertia, Bound::non_negative);
     if (m.has("inductance"))
@@ -173,15 +263,15 @@ GearMotorRating parse_rating(const DesignNode& m) {
   try {
     (void)derive_motor(s.rating);
   } catch (const InputError& e) {
-    throw InputError(m.where("model") + ": " + e.what());
+    throw InputError(m.where(type == "bldc" ? "type" : "model") + ": " + e.what());
   }
   return s.rating;
 }
 
 MotorSpec parse_motor(const DesignNode& m) {
-  m.expect_keys({"model", "rated_voltage", "gear_ratio", "no_load_speed", "no_load_current", "stall_torque",
-                 "stall_current", "continuous_current", "rotor_inertia", "inductance", "belt_efficiency",
-                 "belt_stages", "series_spring", "torque_constant"});
+  std::vector<std::string> keys = rating_keys();
+  for (const char* k : {"belt_efficiency", "belt_stages", "series_spring"}) keys.push_back(k);
+  m.expect_keys(keys);
   MotorSpec s;
   s.rating = parse_rating(m);
   s.belt_efficiency = m.number_or("belt_efficiency", 1.0, Bound::fraction);
@@ -198,7 +288,10 @@ MotorSpec parse_motor(const DesignNode& m) {
     s.series_stiffness = sp.quantity("stiffness", units::dim::rotational_stiffness, Bound::non_negative);
     s.series_damping = sp.quantity_or("damping", units::dim::rotational_damping, 0.0, Bound::non_negative);
   }
-  if (m.has("torque_constant")) s.torque_constant = m.quantity("torque_constant", units::dim::torque_constant);
+  // dc_gear: a measured kφ (e.g. `blue fit`) replacing the datasheet-derived one; bldc: the
+  // motor's own kt, already in the rating.
+  if (m.has("torque_constant") && s.rating.type != "bldc")
+    s.torque_constant = m.quantity("torque_constant", units::dim::torque_constant);
   return s;
 }
 
@@ -210,8 +303,10 @@ void parse_joint_motors(const DesignNode& robot, RobotSpec& r) {
     if (!j.has("motor")) continue;
     const DesignNode m = j.child("motor");
     if (m.is_map()) {
-      m.expect_keys({"model", "rated_voltage", "gear_ratio", "no_load_speed", "no_load_current", "stall_torque",
-                     "stall_current", "continuous_current", "rotor_inertia", "inductance"});
+      std::vector<std::string> keys = rating_keys();
+      keys.erase(std::remove(keys.begin(), keys.end(), "torque_constant"), keys.end());
+      if (m.has("type") && m.string("type") == "bldc") keys.push_back("torque_constant");
+      m.expect_keys(keys);
       js.motor = parse_rating(m);
     } else {
       js.motor = find_motor(j.string("motor"), j.where("motor"));
@@ -220,8 +315,25 @@ void parse_joint_motors(const DesignNode& robot, RobotSpec& r) {
 }
 
 Driver parse_driver(const DesignNode& d) {
-  d.expect_keys({"model", "supply_voltage", "continuous_current", "peak_current", "drop_offset",
+  const std::string type = d.has("type") ? d.choice("type", {"h_bridge", "foc"}) : std::string("h_bridge");
+  if (type == "foc") {
+    // A current-controlled three-phase inverter.
+    d.expect_keys({"type", "model", "source", "bus_voltage", "current_limit", "continuous_current", "voltage_drop"});
+    for (const char* k : {"supply_voltage", "peak_current", "drop_offset", "drop_resistance"})
+      if (d.has(k)) d.fail(k, "only for type: h_bridge");
+    Driver r = foc_driver(d.quantity("bus_voltage", units::dim::voltage), d.quantity("current_limit", units::dim::current),
+                          d.quantity("continuous_current", units::dim::current),
+                          d.quantity_or("voltage_drop", units::dim::voltage, 0.0, Bound::non_negative));
+    if (d.has("model")) r.name = d.string("model");
+    r.source = d.string_or("source", d.where("type"));
+    if (r.continuous_current > r.peak_current) d.fail("continuous_current", "must not exceed current_limit (the peak)");
+    if (r.supply_voltage <= r.drop_offset) d.fail("bus_voltage", "must exceed voltage_drop");
+    return r;
+  }
+  d.expect_keys({"type", "model", "supply_voltage", "continuous_current", "peak_current", "drop_offset",
                  "drop_resistance", "current_limit"});
+  for (const char* k : {"bus_voltage", "voltage_drop"})
+    if (d.has(k)) d.fail(k, "only for type: foc (an h_bridge states supply_voltage, drop_offset, drop_resistance)");
   const std::string model = d.choice("model", {"l298n", "custom"});
   Driver r = l298n_driver(d.quantity("supply_voltage", units::dim::voltage));
   if (model == "custom") {
@@ -240,13 +352,43 @@ Driver parse_driver(const DesignNode& d) {
   return r;
 }
 
-ControlSpec parse_control(const DesignNode& c) {
-  c.expect_keys({"poles", "period", "compensate_damping", "tracking_tolerance"});
+// `control.kp` / `control.kd` of a joint_pd controller: one quantity for every joint, or a map
+// naming every joint.
+Eigen::VectorXd per_joint_gain(const DesignNode& c, const std::string& key, const RobotSpec& robot,
+                               const units::Dimension& dim, Bound bound) {
+  const int n = static_cast<int>(robot.joints.size());
+  Eigen::VectorXd g(n);
+  const DesignNode k = c.child(key);
+  if (!k.is_map()) {
+    g.setConstant(c.quantity(key, dim, bound));
+    return g;
+  }
+  g.setConstant(NAN);
+  for (const auto& [name, node] : k.entries()) {
+    const int i = joint_index(robot, k, name, name);
+    g[i] = k.quantity(name, dim, bound);
+  }
+  for (int i = 0; i < n; ++i)
+    if (!std::isfinite(g[i])) c.fail(key, "gives no value for joint '" + robot.joints[i].name + "' (name every joint, or give one value)");
+  return g;
+}
+
+ControlSpec parse_control(const DesignNode& c, const RobotSpec& robot) {
+  c.expect_keys({"type", "poles", "kp", "kd", "period", "compensate_damping", "tracking_tolerance"});
   ControlSpec s;
-  const std::vector<double> p = c.quantity_list("poles", units::dim::angular_velocity);
-  if (p.size() != 2) c.fail("poles", "must list two closed-loop pole magnitudes [p1, p2] (poles at -p1, -p2)");
-  s.pole_dominant = std::min(p[0], p[1]);
-  s.pole_fast = std::max(p[0], p[1]);
+  s.type = c.has("type") ? c.choice("type", {"computed_torque", "joint_pd"}) : std::string("computed_torque");
+  if (s.type == "computed_torque") {
+    for (const char* k : {"kp", "kd"})
+      if (c.has(k)) c.fail(k, "only for type: joint_pd (computed torque takes its gains from control.poles)");
+    const std::vector<double> p = c.quantity_list("poles", units::dim::angular_velocity);
+    if (p.size() != 2) c.fail("poles", "must list two closed-loop pole magnitudes [p1, p2] (poles at -p1, -p2)");
+    s.pole_dominant = std::min(p[0], p[1]);
+    s.pole_fast = std::max(p[0], p[1]);
+  } else {
+    if (c.has("poles")) c.fail("poles", "only for type: computed_torque (joint_pd takes kp and kd per joint)");
+    s.kp = per_joint_gain(c, "kp", robot, units::dim::rotational_stiffness, Bound::positive);
+    s.kd = per_joint_gain(c, "kd", robot, units::dim::rotational_damping, Bound::non_negative);
+  }
   s.period = c.quantity("period", units::dim::time);
   if (s.period > 0.1) c.fail("period", "control period above 100 ms is not a digital controller for this robot");
   s.compensate_damping = c.boolean_or("compensate_damping", true);
@@ -316,7 +458,7 @@ DynamicsSpec parse_dynamics(const DesignNode& root, double gravity) {
   s.motor = parse_motor(root.child("motor"));
   parse_joint_motors(root.child("robot"), s.robot);
   s.driver = parse_driver(root.child("driver"));
-  s.control = parse_control(root.child("control"));
+  s.control = parse_control(root.child("control"), s.robot);
   s.trajectories = parse_trajectories(root.child("trajectories"), s.robot);
   return s;
 }

@@ -71,10 +71,17 @@ struct MotorSpec {
   double torque_constant = NAN;
 };
 
-/// `control:`.
+/// `control:`. Two controllers (`control.type`):
+///  - `computed_torque` (default; the BLUE paper's feedback linearization): `poles: [p1, p2]`;
+///  - `joint_pd`: independent joint PD with inverse-dynamics feed-forward along the reference,
+///      τ = D(q_d) q̈_d + C(q_d, q̇_d) q̇_d + G(q_d) [+ β q̇_d] + kp (q_d - q) + kd (q̇_d - q̇),
+///    `kp` [N·m/rad] and `kd` [N·m·s/rad] as one value for every joint or a map by joint name.
 struct ControlSpec {
-  double pole_dominant = NAN;     ///< p1 [rad/s] (closed-loop pole at -p1), paper: 8
-  double pole_fast = NAN;         ///< p2 [rad/s], paper: 40
+  std::string type = "computed_torque";  ///< "computed_torque" or "joint_pd"
+  double pole_dominant = NAN;     ///< p1 [rad/s] (closed-loop pole at -p1), paper: 8 (computed_torque)
+  double pole_fast = NAN;         ///< p2 [rad/s], paper: 40 (computed_torque)
+  Eigen::VectorXd kp;             ///< (n) joint_pd stiffness [N·m/rad] > 0; empty for computed_torque
+  Eigen::VectorXd kd;             ///< (n) joint_pd damping [N·m·s/rad] >= 0; empty for computed_torque
   double period = NAN;            ///< control period [s], paper: none (1 ms assumed)
   bool compensate_damping = true; ///< add β q̇ to the paper's law
   double tracking_tolerance = NAN;  ///< |e| allowed in the tracking check [rad]

@@ -68,7 +68,7 @@ struct Plant {
   }
 
   double current(double speed) const {
-    const double emf = act.motor.torque_constant * act.reduction() * speed;
+    const double emf = act.motor.ke() * act.reduction() * speed;
     return closed ? bridge_current(act, input, emf) : (input - emf) / act.motor.resistance;
   }
 
@@ -274,7 +274,7 @@ BenchRun simulate_bench(const BenchSetup& s, const JointParameters& p, const Ben
       if (s.compensate_damping) tau += s.model.damping[j] * x[1];
       const double icmd =
           std::clamp(dynamics::current_for_torque(ac, tau), -ac.driver.current_limit, ac.driver.current_limit);
-      plant.input = ac.motor.resistance * icmd + ac.motor.torque_constant * ac.reduction() * x[1];
+      plant.input = ac.motor.resistance * icmd + ac.motor.ke() * ac.reduction() * x[1];
       const double t1 = std::min(log.t[0] + (++tick) * s.control_period, tend);
       // Record the rows inside [t, t1) on the way.
       while (next < rows && log.t[next] < t1 - 1e-12) {
@@ -285,7 +285,7 @@ BenchRun simulate_bench(const BenchSetup& s, const JointParameters& p, const Ben
         run.q[next] = x[0];
         run.current[next] = plant.current(x[1]);
         run.voltage[next] = ac.motor.resistance * run.current[next] +
-                            plant.act.motor.torque_constant * plant.act.reduction() * x[1];
+                            plant.act.motor.ke() * plant.act.reduction() * x[1];
         ++next;
       }
       if (t1 >= tend) {
@@ -294,7 +294,7 @@ BenchRun simulate_bench(const BenchSetup& s, const JointParameters& p, const Ben
           run.q[next] = x[0];
           run.current[next] = plant.current(x[1]);
           run.voltage[next] = ac.motor.resistance * run.current[next] +
-                              plant.act.motor.torque_constant * plant.act.reduction() * x[1];
+                              plant.act.motor.ke() * plant.act.reduction() * x[1];
           ++next;
         }
         break;

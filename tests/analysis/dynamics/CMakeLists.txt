@@ -8,6 +8,7 @@ blue_add_test(NAME test_dynamics
     export.test.cpp
     crba.test.cpp
     stances.test.cpp
+    brushless.test.cpp
   LIBS blue::analysis)
 
 # The MJCF export checked by MuJoCo itself (Debian libmujoco-dev, tools/install-deps.sh). Without
