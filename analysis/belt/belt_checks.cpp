@@ -125,7 +125,8 @@ TransmissionResult run_belt_checks(const design::Design& design, const loads::Ac
     StageResult st;
     st.spec = s;
     st.geometry = tooth_drive(*s.pitch, s.driver_teeth, s.driven_teeth, 0.0, s.belt.pitch_length);
-    st.rated_tension = rated_tension(*s.pitch, s.belt_width);
+    require(s.belt_width > 0, "belt_width", s.belt_width, "m", "must be > 0");
+    st.rated_tension = s.tension_per_width() * s.belt_width;
     for (const TableRow& row : r.rows)
       st.tensions.push_back(belt_tensions(row.shaft_torque[k], row.shaft_speed[k], st.geometry, s.installation_factor));
     st.load_row = r.load_row;
@@ -150,14 +151,14 @@ TransmissionResult run_belt_checks(const design::Design& design, const loads::Ac
 
     Check ten = make_check(id + ".tension", s.name + ": tight-side tension vs the belt's rated working tension",
                            w.tight, st.rated_tension, "N", Sense::at_most);
-    ten.basis = s.pitch->rating_source;
+    ten.basis = s.tension_rating_source();
     ten.equation = "T1 = (k + 1/2) Te, Te = 2 tau / d1 <= Ta/width x width";
     ten.inputs = {{"tau", w.driver_torque, "N*m"}, {"d1", st.geometry.pitch_diameter_1 * 1e3, "mm"},
                   {"Te", w.effective, "N"}, {"k", s.installation_factor, ""}, {"width", s.belt_width * 1e3, "mm"}};
     ten.load_case = gov.name;
     ten.torque = w.driver_torque;
     ten.notes.push_back("load case: " + gov.name + " (" + fixed(w.driver_torque, 3) + " N*m on the driver pulley)");
-    if (s.belt_width < 0.0254)
+    if (s.belt_width < 0.0254 && !std::isfinite(s.rating_per_width))
       ten.notes.push_back("the rating table says to derate widths under 1 in (cords at the edges are not complete "
                           "loops); the rating here is not derated, so it is optimistic");
     ten.notes.push_back("centrifugal tension neglected: belt speed " + fixed(w.belt_speed, 3) + " m/s");

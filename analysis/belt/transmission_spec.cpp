@@ -46,7 +46,7 @@ TransmissionSpec parse_transmission(const design::DesignNode& n, const std::map<
     st.fail("", "needs 1 to 4 belt stages (motor -> ... -> output), got " + std::to_string(st.size()));
   for (const auto& e : st.elements()) {
     e.expect_keys({"name", "pitch", "belt", "driver_teeth", "driven_teeth", "efficiency", "installation_factor",
-                   "belt_width"});
+                   "belt_width", "rating", "rating_source"});
     StageSpec s;
     s.name = e.string("name");
     try {
@@ -64,6 +64,14 @@ TransmissionSpec parse_transmission(const design::DesignNode& n, const std::map<
     if (s.installation_factor < 0.5)
       e.fail("installation_factor", "must be >= 0.5 so that the slack side stays in tension (T2 = (k - 1/2) Te)");
     s.belt_width = e.quantity("belt_width", d::length);
+    if (e.has("rating")) {
+      s.rating_per_width = e.quantity("rating", d::force_per_length);
+      if (!e.has("rating_source"))
+        e.fail("rating", "a belt's own rating needs its rating_source (maker, document, date)");
+      s.rating_source = e.string("rating_source") + " (" + e.where("rating") + ")";
+    } else if (e.has("rating_source")) {
+      e.fail("rating_source", "only with rating: (the belt's own rated working tension per width)");
+    }
     // The belt must be long enough for the pulleys at some centre distance, and they must clear.
     try {
       const DriveGeometry g = tooth_drive(*s.pitch, s.driver_teeth, s.driven_teeth, 0.0, s.belt.pitch_length);

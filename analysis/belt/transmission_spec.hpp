@@ -15,12 +15,15 @@
 ///         efficiency: 100 %              # default 100 % (the paper neglects losses)
 ///         installation_factor: 0.6       # Ti = k Te per span, k >= 0.5
 ///         belt_width: 9.525 mm
+///         rating: 4.9 N/mm               # optional: this belt's own rated working tension per
+///         rating_source: maker, table, date   # width (replaces the pitch's catalogue rating)
 ///     transmission_shaft: {...}          # analysis/shaft/shaft_spec.hpp
 ///     internal_shaft: {...}
 ///     paper:                             # optional: the printed table, never an input
 ///       table:
 ///         - {input: 29 rpm, output: 11.48 rpm, axle: 21.75 rpm,
 ///            input_torque: 2.63 N*m, output_torque: 6.66 N*m, axle_torque: 3.51 N*m}
+#include <cmath>
 #include <optional>
 #include <string>
 #include <vector>
@@ -42,6 +45,13 @@ struct StageSpec {
   double efficiency = 1.0;       ///< (0, 1]
   double installation_factor = 0.6;  ///< k >= 0.5
   double belt_width = 0;         ///< [m] > 0
+  /// The belt's own rated working tension per width [N/m] (`rating:`, e.g. from its maker's
+  /// table), replacing the pitch's catalogue rating; NaN: the catalogue's.
+  double rating_per_width = NAN;
+  std::string rating_source;     ///< `rating_source:` (required with `rating:`)
+  /// Rated working tension per width [N/m] and its source: the stage's own, else the pitch's.
+  double tension_per_width() const { return std::isfinite(rating_per_width) ? rating_per_width : pitch->allowable_tension_per_width; }
+  const std::string& tension_rating_source() const { return std::isfinite(rating_per_width) ? rating_source : pitch->rating_source; }
   StageRatio ratio() const { return {driver_teeth, driven_teeth, efficiency}; }
 };
 

@@ -126,6 +126,7 @@ const char* exit_code_text() {
 // blue diff (tools/cli/cmd_diff.cpp). Declared here rather than in cli.hpp so that adding it
 // does not rebuild every subcommand; move it to cli.hpp's list when cli.hpp next changes.
 void register_diff(CLI::App& app, Cli& cli);
+void register_belts(CLI::App& app, Cli& cli);  // blue belts --list (cmd_catalogue.cpp)
 
 int run(int argc, const char* const* argv) {
   Cli cli;
@@ -146,6 +147,7 @@ int run(int argc, const char* const* argv) {
   register_init(app, cli);
   register_migrate(app, cli);
   register_materials(app, cli);
+  register_belts(app, cli);
   register_belt(app, cli);
   register_shaft(app, cli);
   register_stress(app, cli);

@@ -7,6 +7,7 @@
 #include <iostream>
 #include <memory>
 
+#include "analysis/belt/timing_belt.hpp"
 #include "analysis/dynamics/actuator.hpp"
 #include "analysis/materials/material.hpp"
 #include "tools/cli/cli.hpp"
@@ -27,6 +28,8 @@ nlohmann::json motor_json(const dynamics::GearMotorRating& m) {
           {"stall_torque_Nm", m.stall_torque},
           {"stall_current_A", m.stall_current},
           {"continuous_current_A", m.continuous_current},
+          {"continuous_current_basis", m.continuous_current_basis},
+          {"type", m.type},
           {"rotor_inertia_kg_m2", m.rotor_inertia},
           {"inductance_H", m.inductance},
           {"assumed", m.assumptions}};
@@ -53,12 +56,46 @@ void print_motor_catalogue(bool json) {
               << "  no_load_current     " << num(m.no_load_current, "A") << "\n"
               << "  stall_torque        " << num(m.stall_torque, "N*m") << " (gearbox output)\n"
               << "  stall_current       " << num(m.stall_current, "A") << "\n"
-              << "  continuous_current  " << num(m.continuous_current, "A") << "\n"
+              << "  continuous_current  " << num(m.continuous_current, "A") << " (" << m.continuous_current_basis << ")\n"
               << "  rotor_inertia       " << num(m.rotor_inertia, "kg*m^2") << "\n"
               << "  inductance          " << num(m.inductance, "H") << "\n"
               << "  source              " << m.source << "\n";
     for (const auto& a : m.assumptions) std::cout << "  assumed             " << a << "\n";
   }
+}
+
+void register_belts(CLI::App& app, Cli& cli) {
+  auto* sub = app.add_subcommand("belts", "The timing-belt profiles: pitch, pitch-line offset, rated working tension "
+                                          "per width and its source");
+  auto list = std::make_shared<bool>(false);
+  auto json = std::make_shared<bool>(false);
+  sub->add_flag("--list", *list, "List the belt profiles (the default action)");
+  sub->add_flag("--json", *json, "Print the list as JSON (SI units)");
+  sub->footer("Example:\n  blue belts --list\n  blue belts --list --json\nExit codes: 0 listed, 2 bad input.");
+  sub->callback([=, &cli] {
+    (void)list;  // captured so that --list's flag outlives register_belts (CLI11 writes it while parsing)
+    if (*json) {
+      nlohmann::json a = nlohmann::json::array();
+      for (const auto& p : belt::belt_pitches())
+        a.push_back({{"name", p.name},
+                     {"pitch_m", p.pitch},
+                     {"pitch_line_offset_m", p.pitch_line_offset},
+                     {"allowable_tension_per_width_N_per_m", p.allowable_tension_per_width},
+                     {"rating_source", p.rating_source},
+                     {"designation_example", p.designation_example}});
+      print_json({{"belts", a}});
+    } else {
+      std::cout << "Timing-belt profiles (transmission.stages[i].pitch; a stage may state its own rating: and "
+                   "rating_source:):\n";
+      for (const auto& p : belt::belt_pitches())
+        std::cout << "\n" << p.name << " (e.g. " << p.designation_example << ")\n"
+                  << "  pitch               " << num(p.pitch * 1e3, "mm") << "\n"
+                  << "  pitch_line_offset   " << num(p.pitch_line_offset * 1e3, "mm") << "\n"
+                  << "  rated tension       " << num(p.allowable_tension_per_width * 1e-3, "N/mm of width") << "\n"
+                  << "  source              " << p.rating_source << "\n";
+    }
+    cli.exit_code = 0;
+  });
 }
 
 void register_materials(CLI::App& app, Cli& cli) {

@@ -196,7 +196,7 @@ void register_dynamics(CLI::App& app, Cli& cli) {
     sub->add_flag("--quiet", *quiet, "No progress lines on stderr");
     sub->footer(
         "For every joint: peak and RMS torque, peak speed, operating points against the torque-speed envelope at "
-        "the supply voltage through the reduction, peak current vs the L298N, RMS current vs the continuous "
+        "the supply voltage through the reduction, peak current vs the driver's peak rating, RMS current vs the continuous "
         "rating, static hold standing, closed-loop tracking with voltage/current saturation, and the required "
         "output speed (check ids motor.<joint>.<quantity>). Also the zero-input experiment. The JSON "
         "carries kp, kd (from the control poles) and the curves: envelopes, tracking, errors, zero input.\n"
