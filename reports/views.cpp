@@ -507,7 +507,7 @@ void transmission_tables(const belt::TransmissionResult& t, std::vector<Table>& 
                       format_number(row.axle_torque, 4), format_number(row.output_torque, 4)});
     if (t.audit) r.rows.back().push_back(paper);
   }
-  out.push_back(r);
+  if (!t.rows.empty()) out.push_back(r);  // no operating table in the design: no table
 }
 
 // A number relative to the scale of its column: below 1e-9 of it, round-off of a zero, "0".

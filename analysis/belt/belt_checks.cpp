@@ -66,14 +66,18 @@ TransmissionResult run_belt_checks(const design::Design& design, const loads::Ac
   TransmissionResult r;
   const std::vector<StageRatio> ratios = t.ratios();
 
-  // 1) The design's operating point: its table at constant input power.
-  r.rows = speed_torque_table(t.input_speeds, t.input_power, ratios);
+  // 1) The design's operating point: its table at constant input power (when it states one).
+  const bool table = t.has_operating_table();
+  if (!table && !loads)
+    throw InputError(design.source_file + ": transmission: no operating table (input_power, input_speeds) and no "
+                     "dynamics result: nothing loads the belts; state the operating table or add the robot section");
+  if (table) r.rows = speed_torque_table(t.input_speeds, t.input_power, ratios);
   r.overall_ratio = 1.0;
   for (const StageRatio& s : ratios) r.overall_ratio *= s.ratio();
   r.load_row = 0;
   for (std::size_t i = 1; i < r.rows.size(); ++i)
     if (r.rows[i].input_torque > r.rows[r.load_row].input_torque) r.load_row = i;
-  {
+  if (table) {
     std::string eff;
     for (const StageSpec& s : t.stages) eff += (eff.empty() ? "" : ", ") + fixed(s.efficiency, 3);
     r.notes.push_back("speed/torque table (the design's operating point) at constant input power " +
@@ -90,7 +94,9 @@ TransmissionResult run_belt_checks(const design::Design& design, const loads::Ac
   } else {
     r.notes.push_back("no dynamics result: the transmission is checked on the design's operating point alone");
   }
-  r.load_cases.push_back(op);
+  if (table) r.load_cases.push_back(op);
+  if (r.load_cases.empty())
+    throw InputError(design.source_file + ": transmission: no operating table and the dynamics gave no load case");
   std::size_t g = 0;
   for (std::size_t i = 1; i < r.load_cases.size(); ++i)
     if (r.load_cases[i].input_torque > r.load_cases[g].input_torque) g = i;
@@ -99,7 +105,7 @@ TransmissionResult run_belt_checks(const design::Design& design, const loads::Ac
   r.load = reduce_through(gov.input_speed, gov.input_torque, ratios);
 
   // 3) The operating point must be within what the actuator delivers.
-  if (loads && loads->capability_at) {
+  if (table && loads && loads->capability_at) {
     const TableRow& w = r.rows[worst_row];
     const double cap = loads->capability_at(w.input_speed);
     Check f = make_check("transmission.operating_point",
@@ -220,7 +226,19 @@ TransmissionResult run_belt_checks(const design::Design& design, const loads::Ac
 
   // 6) Requirements the transmission can decide.
   const auto& req = design.requirements;
-  if (std::isfinite(req.min_output_speed) && std::isfinite(req.max_operating_torque)) {
+  if (!table && std::isfinite(req.max_operating_torque) && loads && loads->demand_joint_torque) {
+    // No operating table: the operating torque on the dynamics' demand only (the output speed is
+    // each joint's motor.<joint>.min_output_speed; there is no input power to judge).
+    Check tq = make_check("requirement.operating_torque", "Requirement: operating torque at the actuator output",
+                          *loads->demand_joint_torque, req.max_operating_torque, "N*m", Sense::at_most);
+    tq.basis = "requirements.max_operating_torque against the largest joint torque the trajectories demand";
+    tq.equation = "max over trajectories and joints of |tau_j| (inverse dynamics + damping)";
+    tq.inputs = {{"tau_peak", *loads->demand_joint_torque, "N*m"}};
+    tq.load_case = loads->demand_case;
+    tq.torque = *loads->demand_joint_torque;
+    r.checks.push_back(tq);
+  }
+  if (table && std::isfinite(req.min_output_speed) && std::isfinite(req.max_operating_torque)) {
     std::size_t fastest = 0;
     for (std::size_t i = 1; i < r.rows.size(); ++i)
       if (r.rows[i].output_speed > r.rows[fastest].output_speed) fastest = i;

@@ -38,9 +38,15 @@ TransmissionSpec parse_transmission(const design::DesignNode& n, const std::map<
   using design::Bound;
   n.expect_keys({"input_power", "input_speeds", "stages", "transmission_shaft", "internal_shaft", "paper"});
   TransmissionSpec t;
-  t.input_power = n.quantity("input_power", d::power);
-  t.input_speeds = n.quantity_list("input_speeds", d::angular_velocity);
-  if (t.input_speeds.empty()) n.fail("input_speeds", "needs at least one input speed");
+  // The operating table is optional, but comes whole: input_power with its input_speeds.
+  if (n.has("input_power") != n.has("input_speeds"))
+    n.fail(n.has("input_power") ? "input_speeds" : "input_power",
+           "the operating table needs both input_power and input_speeds (or neither: the dynamics loads the belts)");
+  if (n.has("input_power")) {
+    t.input_power = n.quantity("input_power", d::power);
+    t.input_speeds = n.quantity_list("input_speeds", d::angular_velocity);
+    if (t.input_speeds.empty()) n.fail("input_speeds", "needs at least one input speed");
+  }
   const design::DesignNode st = n.child("stages");
   if (st.size() < 1 || st.size() > 4)
     st.fail("", "needs 1 to 4 belt stages (motor -> ... -> output), got " + std::to_string(st.size()));
@@ -91,6 +97,8 @@ TransmissionSpec parse_transmission(const design::DesignNode& n, const std::map<
   }
   if (n.has("paper")) {
     const design::DesignNode p = n.child("paper");
+    if (!t.has_operating_table())
+      p.fail("table", "a printed table is compared with the operating table: state input_power and input_speeds");
     p.expect_keys({"table"});
     for (const auto& r : p.child("table").elements()) {
       r.expect_keys({"input", "axle", "output", "input_torque", "axle_torque", "output_torque"});

@@ -57,8 +57,11 @@ struct StageSpec {
 
 /// The transmission section.
 struct TransmissionSpec {
-  double input_power = 0;               ///< [W] > 0
-  std::vector<double> input_speeds;     ///< [rad/s] > 0
+  /// The constant-power operating table (`input_power` with `input_speeds`), optional: a design
+  /// that states neither is loaded by its dynamics alone (no table, no requirement.power).
+  double input_power = 0;               ///< [W] > 0 (0: no operating table)
+  std::vector<double> input_speeds;     ///< [rad/s] > 0 (empty: no operating table)
+  bool has_operating_table() const { return !input_speeds.empty(); }
   std::vector<StageSpec> stages;        ///< 1 to 4, motor -> ... -> output
   /// The stages' ratios in order.
   std::vector<StageRatio> ratios() const {

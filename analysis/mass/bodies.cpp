@@ -1,6 +1,8 @@
 // Bodies of a robot from their parts: parsing of `bodies:`, part and body mass properties.
 #include "analysis/mass/bodies.hpp"
 
+#include <Eigen/Eigenvalues>
+
 #include <filesystem>
 #include <set>
 #include <sstream>
@@ -159,17 +161,44 @@ BodiesSpec parse_bodies(const DesignNode& node, const std::map<std::string, Mate
     body.description = b.string_or("description", "");
     std::set<std::string> part_names;
     for (const auto& p : b.child("parts").elements()) {
-      p.expect_keys({"name", "mesh", "units", "object", "repair", "weld", "solid", "purchased", "material", "density", "infill",
+      p.expect_keys({"name", "mesh", "units", "object", "repair", "weld", "solid", "purchased", "inertial", "material", "density", "infill",
                      "shell", "measured_mass", "pose", "optimized_shin", "optimized_pose", "optimized_units"});
       PartSpec part;
       part.name = p.string("name");
       part.where = p.where();
       if (!part_names.insert(part.name).second) p.fail("name", "duplicate part name '" + part.name + "' in body " + body.name);
-      const int kinds = p.has("mesh") + p.has("solid") + p.has("purchased");
-      if (kinds != 1) p.fail("name", "a part needs exactly one of mesh:, solid: or purchased:");
+      const int kinds = p.has("mesh") + p.has("solid") + p.has("purchased") + p.has("inertial");
+      if (kinds != 1) p.fail("name", "a part needs exactly one of mesh:, solid:, purchased: or inertial:");
       if (p.has("pose")) part.pose = parse_pose(p.child("pose"));
       if (p.has("measured_mass")) part.measured_mass = p.quantity("measured_mass", d::mass);
-      if (p.has("purchased")) {
+      if (p.has("inertial")) {
+        // Stated mass properties (e.g. from CAD): mass, centre of mass, inertia about it.
+        part.kind = PartSpec::Kind::inertial;
+        const DesignNode in = p.child("inertial");
+        in.expect_keys({"mass", "com", "inertia"});
+        part.mass = in.quantity("mass", d::mass);
+        const std::vector<double> c = in.quantity_list("com", d::length, Bound::any);
+        if (c.size() != 3) in.fail("com", "must be a list of 3 lengths [x, y, z]");
+        part.com = Eigen::Vector3d(c[0], c[1], c[2]);
+        const DesignNode I = in.child("inertia");
+        I.expect_keys({"ixx", "iyy", "izz", "ixy", "ixz", "iyz"});
+        const double ixx = I.quantity("ixx", d::inertia, Bound::non_negative);
+        const double iyy = I.quantity("iyy", d::inertia, Bound::non_negative);
+        const double izz = I.quantity("izz", d::inertia, Bound::non_negative);
+        const double ixy = I.quantity_or("ixy", d::inertia, 0.0, Bound::any);
+        const double ixz = I.quantity_or("ixz", d::inertia, 0.0, Bound::any);
+        const double iyz = I.quantity_or("iyz", d::inertia, 0.0, Bound::any);
+        part.inertia_com << ixx, ixy, ixz, ixy, iyy, iyz, ixz, iyz, izz;
+        // A physical inertia: symmetric positive semi-definite with the triangle inequality
+        // on the principal moments (I1 + I2 >= I3).
+        const Eigen::Vector3d ev = Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d>(part.inertia_com).eigenvalues();
+        const double tol = 1e-9 * std::max(1e-30, ev.cwiseAbs().maxCoeff());
+        if (ev[0] < -tol || ev[0] + ev[1] < ev[2] - tol)
+          in.fail("inertia", "is not a physical inertia tensor (principal moments must be >= 0 and each at most the "
+                             "sum of the other two)");
+        for (const char* k : {"material", "density", "infill", "shell", "units", "object", "repair", "weld"})
+          if (p.has(k)) p.fail(k, "does not apply to a part with stated mass properties (inertial:)");
+      } else if (p.has("purchased")) {
         part.kind = PartSpec::Kind::purchased;
         const DesignNode s = p.child("purchased");
         part.solid = parse_solid(s, true);
@@ -203,7 +232,7 @@ BodiesSpec parse_bodies(const DesignNode& node, const std::map<std::string, Mate
       part.optimized_shin = p.boolean_or("optimized_shin", false);
       part.optimized_pose = p.has("optimized_pose") ? parse_pose(p.child("optimized_pose")) : part.pose;
       part.optimized_units = p.choice_or("optimized_units", {"mm", "m", "in"}, "m");
-      if (part.optimized_shin && part.kind == PartSpec::Kind::purchased)
+      if (part.optimized_shin && (part.kind == PartSpec::Kind::purchased || part.kind == PartSpec::Kind::inertial))
         p.fail("optimized_shin", "only a printed part (mesh or solid) can be replaced by the optimized shin");
       body.parts.push_back(std::move(part));
     }
@@ -243,7 +272,15 @@ PartResult compute_part(const PartSpec& part, const BodiesSpec& spec, const std:
   const std::string label = part.where.empty() ? part.name : part.where + " (" + part.name + ")";
   MassProperties own;  // in the part's frame
   Eigen::Isometry3d X_LP = part.pose;
-  if (part.kind == PartSpec::Kind::purchased) {
+  if (part.kind == PartSpec::Kind::inertial) {
+    r.kind = "inertial";
+    r.source = "stated mass properties (" + part.where + ".inertial)";
+    own.mass = part.mass;
+    own.com = part.com;
+    own.inertia_com = part.inertia_com;
+    r.bounds_L.extend(X_LP * part.com);
+    for (auto& w : plausibility_warnings(label, 0, part.mass)) r.warnings.push_back(w);
+  } else if (part.kind == PartSpec::Kind::purchased) {
     r.kind = "purchased";
     r.source = part.solid.describe();
     const auto& s = part.solid;
@@ -363,11 +400,15 @@ MassResult compute_body_mass_properties(const BodiesSpec& spec, const std::strin
   res.notes.push_back("inertia tensors about each body's COM in its link frame, tensor form (Ixy = -integral of x y dm)");
   if (spec.weight_limit) {
     const double g = 9.81;
-    Check c = make_check("mass.total_weight", "Robot weight below the shin design load", res.total_mass * g, *spec.weight_limit,
-                         "N", Sense::at_most);
-    c.basis = "bodies.weight_limit: the robot's weight must stay below the load its shin is designed for";
-    c.equation = "W = g * sum(m_body) <= F_shin";
-    c.inputs = {{"sum(m_body)", res.total_mass, "kg"}, {"g", g, "m/s^2"}, {"F_shin", *spec.weight_limit, "N"}};
+    // "Shin" wording only for a design with a shin part (optimized_shin: true).
+    Check c = make_check("mass.total_weight",
+                         any_shin_part ? "Robot weight below the shin design load" : "Robot weight below the design's weight limit",
+                         res.total_mass * g, *spec.weight_limit, "N", Sense::at_most);
+    c.basis = any_shin_part ? "bodies.weight_limit: the robot's weight must stay below the load its shin is designed for"
+                            : "bodies.weight_limit: the robot's weight must stay below the design's stated limit";
+    c.equation = any_shin_part ? "W = g * sum(m_body) <= F_shin" : "W = g * sum(m_body) <= F_limit";
+    c.inputs = {{"sum(m_body)", res.total_mass, "kg"}, {"g", g, "m/s^2"},
+                {any_shin_part ? "F_shin" : "F_limit", *spec.weight_limit, "N"}};
     res.checks.push_back(c);
   }
   return res;

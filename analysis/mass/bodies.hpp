@@ -76,7 +76,10 @@ struct SolidSpec {
 /// One part of a body.
 struct PartSpec {
   std::string name;
-  enum class Kind { mesh, solid, purchased } kind = Kind::solid;
+  /// inertial: mass properties stated by the designer (e.g. from CAD), `inertial: {mass, com,
+  /// inertia: {ixx, iyy, izz, ixy, ixz, iyz}}` in the part's frame (pose applies), inertia about
+  /// the part's centre of mass in tensor form (ixy = -∫xy dm, as everywhere in this module).
+  enum class Kind { mesh, solid, purchased, inertial } kind = Kind::solid;
   std::string where;                ///< "file:line: bodies.links[2].parts[0]" for messages
   std::string mesh_path;            ///< mesh: as written (relative to the design file's folder)
   std::string mesh_units;           ///< mesh: mm | m | in; empty: mm, or a 3MF's own unit
@@ -87,7 +90,9 @@ struct PartSpec {
   std::string material;             ///< solid and mesh parts
   double density = NAN;             ///< [kg/m^3], overrides the material's when given
   PrintSettings print;              ///< printed materials only
-  double mass = NAN;                ///< purchased: [kg]
+  double mass = NAN;                ///< purchased, inertial: [kg]
+  Eigen::Vector3d com = Eigen::Vector3d::Zero();          ///< inertial: p_PoPcm_P [m]
+  Eigen::Matrix3d inertia_com = Eigen::Matrix3d::Zero();  ///< inertial: I_Pcm_P [kg·m²]
   std::optional<double> measured_mass;  ///< [kg]
   Eigen::Isometry3d pose = Eigen::Isometry3d::Identity();  ///< X_LP
   bool optimized_shin = false;      ///< replaced by the optimizer's shin mesh when given

@@ -49,3 +49,10 @@ blue_add_test(NAME test_tools_sizing
   SOURCES sizing/search.test.cpp
   LIBS blue_cli)
 target_compile_definitions(test_tools_sizing PRIVATE BLUE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+
+# No BLUE leftovers: a brushless design without an operating table or a shin, end to end.
+blue_add_test(NAME test_tools_leftovers
+  SOURCES no_leftovers.test.cpp
+  LIBS nlohmann_json::nlohmann_json)
+target_compile_definitions(test_tools_leftovers PRIVATE BLUE_EXE="$<TARGET_FILE:blue>")
+add_dependencies(test_tools_leftovers blue)
