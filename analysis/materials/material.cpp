@@ -25,6 +25,14 @@ const std::map<std::string, Material>& builtin_materials() {
     add({"aluminium_6061_t6", "Aluminium 6061-T6",
          "ASM Aerospace Specification Metals, 6061-T6 data sheet (2.70 g/cm^3, 68.9 GPa, Sut 310 MPa, Sy 276 MPa)",
          2700, 68.9e9, 0.33, 310e6, 276e6, NAN, false});
+    add({"aluminium_7075_t6", "Aluminium 7075-T6",
+         "ASM Aerospace Specification Metals, 7075-T6 / 7075-T651 data sheet (2.81 g/cm^3, 71.7 GPa, nu 0.33, "
+         "Sut 572 MPa, Sy 503 MPa)",
+         2810, 71.7e9, 0.33, 572e6, 503e6, NAN, false});
+    add({"stainless_304", "AISI 304 stainless steel, annealed",
+         "ASM Aerospace Specification Metals, AISI Type 304 stainless steel data sheet, annealed (8.00 g/cm^3, "
+         "193 GPa, nu 0.29, Sut 505 MPa, Sy 215 MPa)",
+         8000, 193e9, 0.29, 505e6, 215e6, NAN, false});
     add({"steel_1018_cd", "AISI 1018 steel, cold drawn",
          "Shigley's Mechanical Engineering Design, 10th ed., Table A-20 (Sut 440 MPa, Sy 370 MPa); E 207 GPa",
          7870, 207e9, 0.29, 440e6, 370e6, NAN, false});
