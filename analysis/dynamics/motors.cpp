@@ -219,6 +219,7 @@ MotorVerdict motor_verdict(const Model& model, const std::vector<Actuator>& act,
   v.controller = spec.control.type;
   if (spec.control.type == "computed_torque") v.gains = gains_from_poles(spec.control.pole_dominant, spec.control.pole_fast);
   v.kp_joint = spec.control.kp;
+  for (const auto& n : spec.control.notes) v.notes.push_back(n);
   v.kd_joint = spec.control.kd;
   v.motor_name = spec.motor.rating.name;
   v.motor_description = spec.motor.rating.description;

@@ -318,10 +318,18 @@ Driver parse_driver(const DesignNode& d) {
   const std::string type = d.has("type") ? d.choice("type", {"h_bridge", "foc"}) : std::string("h_bridge");
   if (type == "foc") {
     // A current-controlled three-phase inverter.
-    d.expect_keys({"type", "model", "source", "bus_voltage", "current_limit", "continuous_current", "voltage_drop"});
-    for (const char* k : {"supply_voltage", "peak_current", "drop_offset", "drop_resistance"})
-      if (d.has(k)) d.fail(k, "only for type: h_bridge");
-    Driver r = foc_driver(d.quantity("bus_voltage", units::dim::voltage), d.quantity("current_limit", units::dim::current),
+    // supply_voltage is accepted as the bus voltage, so that `--set driver.type=foc` works on an
+    // h_bridge section (which states supply_voltage); stating both is refused.
+    d.expect_keys({"type", "model", "source", "bus_voltage", "supply_voltage", "current_limit", "continuous_current",
+                   "voltage_drop"});
+    for (const char* k : {"peak_current", "drop_offset", "drop_resistance"})
+      if (d.has(k)) d.fail(k, "only for type: h_bridge (a foc driver states bus_voltage, current_limit, continuous_current)");
+    if (d.has("bus_voltage") && d.has("supply_voltage"))
+      d.fail("supply_voltage", "give the bus voltage once (bus_voltage)");
+    if (d.has("model") && d.string("model") == "l298n")
+      d.fail("model", "l298n is an H-bridge; with type: foc name the inverter (or leave model out)");
+    const std::string vkey = d.has("supply_voltage") ? "supply_voltage" : "bus_voltage";
+    Driver r = foc_driver(d.quantity(vkey, units::dim::voltage), d.quantity("current_limit", units::dim::current),
                           d.quantity("continuous_current", units::dim::current),
                           d.quantity_or("voltage_drop", units::dim::voltage, 0.0, Bound::non_negative));
     if (d.has("model")) r.name = d.string("model");
@@ -385,7 +393,8 @@ ControlSpec parse_control(const DesignNode& c, const RobotSpec& robot) {
     s.pole_dominant = std::min(p[0], p[1]);
     s.pole_fast = std::max(p[0], p[1]);
   } else {
-    if (c.has("poles")) c.fail("poles", "only for type: computed_torque (joint_pd takes kp and kd per joint)");
+    // Poles left from a computed-torque section (e.g. `--set control.type=joint_pd`) are not used; said in the notes.
+    if (c.has("poles")) s.notes.push_back(c.where("poles") + ": control.poles not used: joint_pd takes kp and kd");
     s.kp = per_joint_gain(c, "kp", robot, units::dim::rotational_stiffness, Bound::positive);
     s.kd = per_joint_gain(c, "kd", robot, units::dim::rotational_damping, Bound::non_negative);
   }

@@ -82,6 +82,7 @@ struct ControlSpec {
   double pole_fast = NAN;         ///< p2 [rad/s], paper: 40 (computed_torque)
   Eigen::VectorXd kp;             ///< (n) joint_pd stiffness [N·m/rad] > 0; empty for computed_torque
   Eigen::VectorXd kd;             ///< (n) joint_pd damping [N·m·s/rad] >= 0; empty for computed_torque
+  std::vector<std::string> notes; ///< inputs given but not used (poles with joint_pd)
   double period = NAN;            ///< control period [s], paper: none (1 ms assumed)
   bool compensate_damping = true; ///< add β q̇ to the paper's law
   double tracking_tolerance = NAN;  ///< |e| allowed in the tracking check [rad]

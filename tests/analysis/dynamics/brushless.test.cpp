@@ -8,6 +8,7 @@
 #include <string>
 
 #include "analysis/design/design.hpp"
+#include "analysis/design/overrides.hpp"
 #include "analysis/dynamics/actuator.hpp"
 #include "analysis/dynamics/motors.hpp"
 #include "analysis/dynamics/simulate.hpp"
@@ -139,9 +140,15 @@ TEST_CASE("brushless: the motor, driver and controller keys are checked like eve
     const std::string t = edited("  kp: 30 N*m/rad", "  kp: {r_knee: 30 N*m/rad}");
     CHECK_THROWS_WITH(design::load_design_text(t, "bad.yaml"), Contains("control.kp") && Contains("r_hip_flexion"));
   }
-  SECTION("poles on a joint_pd controller") {
+  SECTION("poles on a joint_pd controller are not used, and the notes say so") {
     const std::string t = edited("  kp: 30 N*m/rad", "  poles: [8 rad/s, 40 rad/s]\n  kp: 30 N*m/rad");
-    CHECK_THROWS_WITH(design::load_design_text(t, "bad.yaml"), Contains("only for type: computed_torque"));
+    const design::Design d = design::load_design_text(t, "poles.yaml");
+    REQUIRE(d.dynamics->control.notes.size() == 1);
+    CHECK_THAT(d.dynamics->control.notes[0], Contains("poles.yaml:") && Contains("not used"));
+  }
+  SECTION("an L298N name on a foc driver") {
+    const std::string t = edited("  model: FOC inverter (example)", "  model: l298n");
+    CHECK_THROWS_WITH(design::load_design_text(t, "bad.yaml"), Contains("l298n is an H-bridge"));
   }
   SECTION("an h_bridge key on a foc driver") {
     const std::string t = edited("  bus_voltage: 24 V", "  bus_voltage: 24 V\n  drop_resistance: 0.1 ohm");
@@ -199,4 +206,22 @@ TEST_CASE("brushless: the motor JSON names the thermal model, the joint no-load 
     CHECK_THAT(c.title, !Contains("L298"));
     CHECK_THAT(c.basis, !Contains("L298"));
   }
+}
+
+TEST_CASE("brushless: --set turns the embedded design's gear motor and L298N into a bldc motor on a FOC drive",
+          "[analysis][dynamics][closed-form]") {
+  // BLUE's belt reduction is 4/3 x 40/21 = 160/63; 300 rpm/V on 24 V: 7200 rpm = 240 pi rad/s
+  // at the motor, 240 pi x 63/160 = 296.88 rad/s at the joint.
+  std::vector<design::Override> o;
+  for (const char* s : {"motor.type=bldc", "motor.model=custom", "motor.kv=300rpm/V", "motor.torque_constant=0.0276N*m/A",
+                        "motor.phase_resistance=0.1ohm", "motor.winding_convention=phase", "motor.pole_pairs=7",
+                        "motor.continuous_current=10A", "driver.type=foc", "driver.model=FOC test inverter",
+                        "driver.supply_voltage=24V", "driver.current_limit=12A", "driver.continuous_current=12A"})
+    o.push_back(design::parse_override(s));
+  const design::Design d = design::load_embedded_design(o);
+  const BuiltRobot b = build_robot(d);
+  CHECK(b.actuators[0].motor.type == "bldc");
+  CHECK(b.actuators[0].driver.name == "FOC test inverter");
+  CHECK_THAT(no_load_joint_speed(b.actuators[0]), WithinRel(240.0 * M_PI * 63.0 / 160.0, 1e-12));
+  CHECK(b.actuators[0].motor.continuous_current_basis == "stated");
 }
