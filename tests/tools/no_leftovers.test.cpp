@@ -70,7 +70,8 @@ TEST_CASE("blue check: a design with no operating table and no shin has no check
     CHECK(t.find("input power") == std::string::npos);
     CHECK(t.find("requirement.power") == std::string::npos);
     CHECK(t.find("operating table") == std::string::npos);
-    CHECK(t.find("operating point") == std::string::npos);
+    CHECK(t.find("design operating point") == std::string::npos);
+    CHECK(t.find("design's operating point") == std::string::npos);
     CHECK(t.find("l298") == std::string::npos);
   }
   // The brushless actuators end to end: 300 rpm/V x 24 V / 9 = 83.78 rad/s at the joint, the

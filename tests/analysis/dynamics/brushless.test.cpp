@@ -181,9 +181,7 @@ TEST_CASE("joint PD with inverse-dynamics feed-forward tracks a reference the ac
   const SimResult r = simulate(b.model, b.actuators, &slow, spec.robot.standing, ref.q, ref.qd, opt);
   const double err = (r.q - r.q_ref).cwiseAbs().maxCoeff();
   CHECK(err < 0.2 * M_PI / 180);  // well inside the 2 deg tolerance
-  // Without the feed-forward's gravity the same gains sag: the PD alone would need an error of
-  // G / kp; the feed-forward is what keeps it small.
-  CHECK(r.saturated.sum() == 0);
+  CHECK(r.saturated.sum() == 0);  // inside the actuators' limits throughout
 }
 
 TEST_CASE("brushless: the motor JSON names the thermal model, the joint no-load speed and the driver",
