@@ -199,8 +199,15 @@ Space default_space(const design::Design& d) {
   const YAML::Node root = root_of(d);
   // Motor and driver current limit (the dynamics section).
   if (d.dynamics) {
-    Variable m = motor_variable(d, root, false);
-    if (m.values.size() > 1) s.variables.push_back(m);
+    // A custom or brushless motor is the designer's own part: it stays fixed unless --vary names it.
+    const dynamics::GearMotorRating& own = d.dynamics->motor.rating;
+    if (own.type == "bldc" || own.name == "custom") {
+      s.notes.push_back("motor: the design's own " + std::string(own.type == "bldc" ? "brushless" : "custom") +
+                        " motor stays fixed (--vary motor.model=NAME,... or --vary motor=rated searches the catalogue)");
+    } else {
+      Variable m = motor_variable(d, root, false);
+      if (m.values.size() > 1) s.variables.push_back(m);
+    }
     Variable c;
     c.name = "current_limit";
     c.paths = {"driver.current_limit"};
