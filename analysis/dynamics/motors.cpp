@@ -301,16 +301,17 @@ MotorVerdict motor_verdict(const Model& model, const std::vector<Actuator>& act,
     const double stall = stall_joint_torque(a);
     const double cont = continuous_joint_torque(a);
     const double w_nl = no_load_joint_speed(a);
-    const std::vector<Quantity> motor_inputs = {
+    std::vector<Quantity> motor_inputs = {
         q_("η", a.efficiency(), ""), q_("N", a.reduction(), ""), q_("kφ", a.motor.torque_constant, "N*m/A"),
         q_("R", a.motor.resistance, "ohm"), q_("Vs", a.driver.supply_voltage, "V"), q_("V0", a.driver.drop_offset, "V"),
         q_("r_d", a.driver.drop_resistance, "ohm"), q_("I_lim", a.driver.current_limit, "A")};
+    if (std::isfinite(a.motor.back_emf_constant)) motor_inputs.push_back(q_("ke", a.motor.ke(), "V*s/rad"));
 
     // Root causes: peak torque, envelope and peak current restate one torque limit; RMS torque
     // and RMS current one continuous limit (reports show each once, with its equivalents).
     const std::string torque_cause = who + ": peak torque demand " + fmt(peak_tau, 4) +
                                      " N*m against the actuator's torque limit (stall torque through the reduction " +
-                                     fmt(stall, 4) + " N*m, " + a.driver.name + " peak current " + fmt(a.driver.peak_current, 4) + " A)";
+                                     fmt(stall, 4) + " N*m, driver peak current " + fmt(a.driver.peak_current, 4) + " A)";
     const std::string torque_action = "raise the actuator's torque (reduction, motor, driver current) or lower the demand";
     const std::string cont_cause = who + ": RMS torque demand " + fmt(rms_tau, 4) + " N*m against the continuous torque " +
                                    fmt(cont, 4) + " N*m (motor and driver continuous current)";
@@ -334,8 +335,9 @@ MotorVerdict motor_verdict(const Model& model, const std::vector<Actuator>& act,
 
     c = make_check(id + "rms_torque", who + ": RMS joint torque vs continuous torque", rms_tau, cont, "N*m",
                    Sense::at_most, 0.1);
-    c.basis = "thermal: RMS current within the motor's continuous current (" + a.motor.continuous_current_model() +
-              ") and the " + a.driver.name + " continuous rating";
+    c.basis = a.motor.thermal ? "thermal: RMS current within the motor's continuous current (" +
+                                    a.motor.continuous_current_model() + ") and the " + a.driver.name + " continuous rating"
+                              : std::string("thermal: RMS current within the motor's continuous rating and the driver's DC rating");
     c.equation = "RMS τ <= η N kφ min(I_cont,motor, I_DC,driver)";
     c.inputs = {q_("η N kφ", Kt, "N*m/A"), q_("I_cont,motor", a.motor.continuous_current, "A"),
                 q_("I_DC,driver", a.driver.continuous_current, "A")};
@@ -348,15 +350,22 @@ MotorVerdict motor_verdict(const Model& model, const std::vector<Actuator>& act,
     c.basis = a.driver.type == "foc" ? "back-EMF limit of the motor at the FOC inverter's voltage limit (SVPWM: line-to-line "
                                        "amplitude up to the bus voltage) through the reduction"
                                      : "back-EMF limit of the DC motor through the reduction";
-    c.equation = "max|q̇d| <= (Vs - V0) / (ke N)";
-    c.inputs = {q_("Vs - V0", a.driver.supply_voltage - a.driver.drop_offset, "V"), q_("ke", a.motor.ke(), "V*s/rad"),
-                q_("N", a.reduction(), "")};
+    if (std::isfinite(a.motor.back_emf_constant)) {  // stated apart from the torque constant (bldc)
+      c.equation = "max|q̇d| <= (Vs - V0) / (ke N)";
+      c.inputs = {q_("Vs - V0", a.driver.supply_voltage - a.driver.drop_offset, "V"), q_("ke", a.motor.ke(), "V*s/rad"),
+                  q_("N", a.reduction(), "")};
+    } else {
+      c.equation = "max|q̇d| <= (Vs - V0) / (kφ N)";
+      c.inputs = {q_("Vs - V0", a.driver.supply_voltage - a.driver.drop_offset, "V"),
+                  q_("kφ", a.motor.torque_constant, "N*m/A"), q_("N", a.reduction(), "")};
+    }
     c.notes.push_back("governing trajectory: " + peak_w_run);
     v.checks.push_back(c);
 
     c = make_check(id + "envelope", who + ": operating points inside the torque-speed envelope",
                    std::isfinite(env) ? env : 1e6, 1.0, "", Sense::at_most, 0.1);
-    c.basis = "steady-state motor line at the supply voltage minus the " + a.driver.name + " drop, clipped at the current limit";
+    c.basis = std::string("steady-state ") + (a.motor.type == "bldc" ? "brushless motor (q-axis DC equivalent)" : "DC motor") +
+              " line at the supply voltage minus the " + a.driver.name + " drop, clipped at the current limit";
     c.equation = "max over t of τ(t) / τ_envelope(q̇(t)) <= 1";
     c.inputs = motor_inputs;
     c.notes.push_back("governing trajectory: " + env_run);
@@ -376,8 +385,9 @@ MotorVerdict motor_verdict(const Model& model, const std::vector<Actuator>& act,
     const double i_cont = std::min(a.motor.continuous_current, a.driver.continuous_current);
     c = make_check(id + "rms_current", who + ": RMS motor current vs continuous rating", rms_i, i_cont, "A",
                    Sense::at_most, 0.1);
-    c.basis = "motor: " + v.motor_source + " (continuous current: " + a.motor.continuous_current_model() + "); driver: " +
-              a.driver.name + " continuous rating";
+    c.basis = "motor: " + v.motor_source +
+              (a.motor.thermal ? " (continuous current: " + a.motor.continuous_current_model() + ")" : std::string()) +
+              "; driver: " + (a.driver.name == "L298N" ? std::string("L298 DC rating") : a.driver.name + " continuous rating");
     c.equation = "RMS i <= min(I_cont,motor, I_DC,driver)";
     c.inputs = {q_("RMS τ", rms_tau, "N*m"), q_("η N kφ", Kt, "N*m/A")};
     set_cause(c, id + "continuous_torque", cont_cause, cont_action);
