@@ -99,3 +99,30 @@ TEST_CASE("belt_checks: bad transmission inputs name the file, line, field and r
   CHECK_THROWS_WITH(load(replace(text, "bending_lever: femur - 10 mm", "bending_lever: 0 mm")), Catch::Contains("bending_lever"));
   CHECK_THROWS_WITH(load(replace(text, "    design_force: 110 N", "    design_forse: 110 N")), Catch::Contains("design_force"));
 }
+
+TEST_CASE("belt_checks: a stage's own rating replaces the pitch's, with its source", "[analysis][belt][closed-form]") {
+  // 5 N/mm stated for stage1: the limit is 5 N/mm x 9.525 mm = 47.625 N, the basis the stated source.
+  const std::string text = design::embedded_design_text();
+  const std::string t = replace(text, "belt_width: 9.525 mm      # assumed: 3/8",
+                                "rating: 5 N/mm\n      rating_source: maker X, table Y, 2024\n      belt_width: 9.525 mm      # assumed: 3/8");
+  const auto r = belt::run_belt_checks(design::load_design_text(t, "rated.yaml"));
+  const Check& c = find(r.checks, "belt.stage1.tension");
+  CHECK_THAT(c.limit, WithinRel(5e3 * 9.525e-3, 1e-12));
+  CHECK_THAT(c.basis, Catch::Contains("maker X, table Y, 2024") && Catch::Contains("rated.yaml:"));
+  // The other stage keeps the catalogue rating (SDP/SI D265 Table 3, 28 lbf per inch of XL).
+  CHECK_THAT(find(r.checks, "belt.stage2.tension").basis, Catch::Contains("D265"));
+  // A rating needs its source.
+  const std::string bad = replace(text, "belt_width: 9.525 mm      # assumed: 3/8",
+                                  "rating: 5 N/mm\n      belt_width: 9.525 mm      # assumed: 3/8");
+  CHECK_THROWS_WITH(design::load_design_text(bad, "bad.yaml"), Catch::Contains("bad.yaml:") && Catch::Contains("rating_source"));
+}
+
+TEST_CASE("belt_checks: the operating table comes whole, and without it and without dynamics nothing loads the belts",
+          "[analysis][belt][input]") {
+  const std::string text = design::embedded_design_text();
+  const auto at = text.find("  input_power: 8 W");
+  REQUIRE(at != std::string::npos);
+  const std::string no_power = std::string(text).erase(at, text.find('\n', at) + 1 - at);
+  CHECK_THROWS_WITH(design::load_design_text(no_power, "t.yaml"),
+                    Catch::Contains("t.yaml:") && Catch::Contains("needs both input_power and input_speeds"));
+}
