@@ -1,7 +1,7 @@
 # Test fixture (tests/tools/no_leftovers.test.cpp): examples/brushless-biped.yaml without the
-# constant-power operating table and without a topology-optimized
-# stage (no section for it, no optimized part; the lower legs are plain printed links). The
-# check must say nothing about either.
+# constant-power table of belt-input speeds and without a topology-optimized lower leg (no
+# section for it, no optimized part; the lower legs are plain printed links). The check must
+# say nothing about either.
 design:
   name: no-table-biped
   description: >-

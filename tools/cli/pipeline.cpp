@@ -71,7 +71,12 @@ struct Stage {
   const char* key;
   const char* title;
   void (*run)(Context&, reports::StageRecord&);
+  /// Whether the stage exists for this design at all (nullptr: always); a stage that does not
+  /// apply (the shin's, for a design without a shin) is neither run nor listed.
+  bool (*applies)(const design::Design&) = nullptr;
 };
+
+bool has_shin(const design::Design& d) { return d.shin.has_value(); }
 
 // ---------------------------------------------------------------------------------------
 // Stages, in run order. Each takes what it needs from the Design and from the typed results
@@ -102,14 +107,16 @@ void stage_transmission(Context& ctx, reports::StageRecord& rec) {
   else
     ctx.note(rec.key, "no dynamics result: belts, shafts and printed parts are checked on the design's operating point");
   belt::TransmissionResult t = belt::run_transmission_checks(ctx.design, loads ? &*loads : nullptr);
+  if (!ctx.design.transmission->has_operating_table()) rec.title = "Belt stages, requirements, shafts and printed parts";
   reports::add_checks(ctx.results(), rec, t.checks);
   add_notes(ctx, rec.key, t.notes);
   if (t.transmission_shaft) add_notes(ctx, rec.key, t.transmission_shaft->notes);
   if (t.internal_shaft) add_notes(ctx, rec.key, t.internal_shaft->notes);
   rec.detail = std::to_string(t.stages.size()) + " belt stages, governing load: " +
                t.load_cases[t.governing_case].name + ", overall ratio " +
-               reports::format_number(t.overall_ratio, 4) + ", " + std::to_string(t.rows.size()) +
-               " table rows, " + std::to_string(t.checks.size()) + " checks";
+               reports::format_number(t.overall_ratio, 4) + ", " +
+               (t.rows.empty() ? std::string() : std::to_string(t.rows.size()) + " table rows, ") +
+               std::to_string(t.checks.size()) + " checks";
   ctx.results().transmission = std::move(t);
 }
 
@@ -245,7 +252,7 @@ void stage_mass(Context& ctx, reports::StageRecord& rec) {
   reports::add_checks(ctx.results(), rec, m.checks);
   add_notes(ctx, rec.key, m.notes);
   add_notes(ctx, rec.key, m.warnings);
-  if (!shin) ctx.note(rec.key, "no optimized shin mesh: the shin's stand-in parts were weighed");
+  if (!shin && ctx.design.shin) ctx.note(rec.key, "no optimized shin mesh: the shin's stand-in parts were weighed");
   rec.detail = std::to_string(m.bodies.size()) + " bodies, total " + reports::format_quantity(m.total_mass, "kg", 4) +
                (m.optimized_shin_used ? ", optimized shin mesh used" : "");
   ctx.results().mass = std::move(m);
@@ -501,13 +508,13 @@ void stage_urdf(Context& ctx, reports::StageRecord& rec) {
 // In data-flow order: the dynamics needs the masses (and the shin mesh); the belts, shafts
 // and printed parts are checked on the loads the dynamics found.
 const Stage kStages[] = {
-    {"topopt", "Shin topology optimization", stage_topopt},
-    {"shin_mesh", "Shin surface mesh (shin.stl)", stage_shin_mesh},
+    {"topopt", "Shin topology optimization", stage_topopt, has_shin},
+    {"shin_mesh", "Shin surface mesh (shin.stl)", stage_shin_mesh, has_shin},
     {"mass", "Mass properties of every body", stage_mass},
     {"bench", "Bench tests: logs overlaid on the simulated bench test, parameters fitted", stage_bench},
     {"dynamics", "Dynamics, simulations and motor verdict", stage_dynamics},
     {"transmission", "Belt stages, speed/torque table, requirements, shafts and printed parts", stage_transmission},
-    {"shin", "Shin strength and stiffness (optimized and solid, every load case)", stage_shin},
+    {"shin", "Shin strength and stiffness (optimized and solid, every load case)", stage_shin, has_shin},
     {"urdf", "Robot description (robot.urdf, robot.xml)", stage_urdf},
 };
 
@@ -546,6 +553,7 @@ PipelineOutput run_pipeline(const design::Design& design, const PipelineOptions&
   const std::size_t n = sizeof kStages / sizeof kStages[0];
   for (std::size_t i = 0; i < n; ++i) {
     const Stage& st = kStages[i];
+    if (st.applies && !st.applies(design)) continue;
     reports::StageRecord rec;
     rec.key = st.key;
     rec.title = st.title;
