@@ -85,3 +85,30 @@ TEST_CASE("blue check: a design with no operating table and no shin has no check
   }
   CHECK(j["motors"]["driver"]["name"] == "FOC inverter (example)");
 }
+
+TEST_CASE("blue belts --list and blue motors --list name every rating's source and the continuous-current basis",
+          "[tools][catalogue]") {
+  const fs::path d = scratch("catalogues");
+  REQUIRE(run_blue("belts --list --json", d) == 0);
+  const json b = json::parse(read(d / "run.out"));
+  REQUIRE(!b["belts"].empty());
+  for (const auto& e : b["belts"]) {
+    CHECK(!e["rating_source"].get<std::string>().empty());
+    CHECK(e["allowable_tension_per_width_N_per_m"].get<double>() > 0);
+  }
+  // SDP/SI D265 Table 3: XL neoprene 28 lbf per inch of width = 4903.7 N/m.
+  bool xl = false;
+  for (const auto& e : b["belts"])
+    if (e["name"] == "XL") {
+      xl = true;
+      CHECK_THAT(e["allowable_tension_per_width_N_per_m"].get<double>(), Catch::Matchers::WithinRel(28 * 4.4482216152605 / 0.0254, 1e-12));
+      CHECK_THAT(e["rating_source"].get<std::string>(), Contains("D265"));
+    }
+  CHECK(xl);
+  REQUIRE(run_blue("motors --list --json", d) == 0);
+  const json m = json::parse(read(d / "run.out"));
+  for (const auto& e : m["motors"]) {
+    CHECK(e["type"] == "dc_gear");
+    CHECK_THAT(e["continuous_current_basis"].get<std::string>(), Contains("fallback") && Contains("25 %"));
+  }
+}
