@@ -14,8 +14,9 @@ using design::DesignNode;
 
 namespace {
 
-const units::Dimension kSpeedConstant = units::dim::angular_velocity / units::dim::voltage;  // KV: rpm/V
-const units::Dimension kThermalResistance = units::dim::temperature / units::dim::power;    // K/W
+// Built on first use (the units' dimension constants live in another translation unit).
+units::Dimension speed_constant() { return units::dim::angular_velocity / units::dim::voltage; }  // KV: rpm/V
+units::Dimension thermal_resistance() { return units::dim::temperature / units::dim::power; }    // K/W
 
 Eigen::Vector3d length3(const DesignNode& n, const std::string& key) {
   const std::vector<double> v = n.quantity_list(key, units::dim::length, Bound::any);
@@ -145,7 +146,7 @@ ThermalModel parse_thermal(const DesignNode& t) {
   ThermalModel m;
   if (t.has("winding_resistance")) m.winding_resistance = t.quantity("winding_resistance", units::dim::resistance);
   m.reference_temperature = t.quantity_or("reference_temperature", units::dim::temperature, 298.15);
-  m.thermal_resistance = t.quantity("thermal_resistance", kThermalResistance);
+  m.thermal_resistance = t.quantity("thermal_resistance", thermal_resistance());
   m.time_constant = t.quantity("time_constant", units::dim::time);
   m.ambient_temperature = t.quantity("ambient_temperature", units::dim::temperature);
   m.max_winding_temperature = t.quantity("max_winding_temperature", units::dim::temperature);
@@ -179,7 +180,7 @@ GearMotorRating parse_bldc(const DesignNode& m) {
   if (m.has("kv") == m.has("back_emf_constant"))
     m.fail(m.has("kv") ? "back_emf_constant" : "kv",
            "give exactly one of kv (rpm/V) and back_emf_constant (V*s/rad, line-to-line peak per rad/s)");
-  if (m.has("kv")) r.back_emf_constant = 1.0 / m.quantity("kv", kSpeedConstant);
+  if (m.has("kv")) r.back_emf_constant = 1.0 / m.quantity("kv", speed_constant());
   else r.back_emf_constant = m.quantity("back_emf_constant", units::dim::back_emf_constant);
   r.torque_constant = m.quantity("torque_constant", units::dim::torque_constant);
   r.phase_resistance = m.quantity("phase_resistance", units::dim::resistance);

@@ -80,7 +80,7 @@ TEST_CASE("thermal model: the continuous current is sqrt((T_max - T_amb) / (R_th
           "[analysis][dynamics][closed-form]") {
   // Closed form with copper's alpha20 = 0.00393 1/K (IEC 60028): R(120 degC) = 0.1 ohm x
   // (1 + 0.00393 x 95) = 0.137335 ohm; k_p = 3/2 for a three-phase winding and q-axis amplitude;
-  // I = sqrt(95 / (5 x 1.5 x 0.137335)) = 9.5890 A.
+  // I = sqrt(95 / (5 x 1.5 x 0.137335)) = sqrt(92.232) = 9.6037 A.
   ThermalModel t;
   t.winding_resistance = 0.1;
   t.reference_temperature = 298.15;
@@ -91,7 +91,7 @@ TEST_CASE("thermal model: the continuous current is sqrt((T_max - T_amb) / (R_th
   t.power_factor = 1.5;
   CHECK_THAT(winding_resistance_at(t, 393.15), WithinRel(0.137335, 1e-12));
   CHECK_THAT(thermal_continuous_current(t), WithinRel(std::sqrt(95.0 / (5.0 * 1.5 * 0.137335)), 1e-12));
-  CHECK_THAT(thermal_continuous_current(t), WithinRel(9.5890, 1e-4));
+  CHECK_THAT(thermal_continuous_current(t), WithinRel(9.6037, 1e-4));
   // Transient: at twice the continuous current the winding reaches T_max after
   // -tau ln(1 - 1/4) = 60 s x 0.28768 = 17.26 s.
   CHECK_THAT(thermal_time_to_max(t, 2 * thermal_continuous_current(t)), WithinRel(-60.0 * std::log(0.75), 1e-12));
@@ -102,18 +102,18 @@ TEST_CASE("thermal model: the continuous current is sqrt((T_max - T_amb) / (R_th
 
 TEST_CASE("brushless: the example's continuous torque comes from the thermal model, not 25 % of stall",
           "[analysis][dynamics][closed-form]") {
-  // Line-to-line 0.2 ohm = 0.1 ohm per phase (wye); the thermal model above gives 9.5890 A,
-  // below the inverter's 12 A; joint torque = eta N kt I = 0.98^2 x 9 x 0.0276 x 9.5890.
+  // Line-to-line 0.2 ohm = 0.1 ohm per phase (wye); the thermal model above gives 9.6037 A,
+  // below the inverter's 12 A; joint torque = eta N kt I = 0.98^2 x 9 x 0.0276 x 9.6037.
   const design::Design d = design::load_design_file(kExample);
   const BuiltRobot b = build_robot(d);
   const Actuator& a = b.actuators[0];
   REQUIRE(a.motor.thermal);
   CHECK(a.motor.continuous_current_basis == "thermal model");
   CHECK_THAT(a.motor.thermal->winding_resistance, WithinRel(0.1, 1e-12));
-  CHECK_THAT(a.motor.continuous_current, WithinRel(9.5890, 1e-4));
+  CHECK_THAT(a.motor.continuous_current, WithinRel(9.6037, 1e-4));
   CHECK_THAT(a.motor.resistance, WithinRel(std::sqrt(3.0) * 0.1, 1e-12));  // DC-equivalent sqrt(3) R_ph
   CHECK_THAT(a.torque_per_amp() * a.motor.continuous_current,
-             WithinRel(0.98 * 0.98 * 9 * 0.0276 * 9.5890, 1e-4));
+             WithinRel(0.98 * 0.98 * 9 * 0.0276 * 9.6037, 1e-4));
   CHECK_THAT(a.motor.continuous_current_model(), Contains("thermal model") && Contains("IEC 60028"));
 }
 
@@ -198,7 +198,7 @@ TEST_CASE("brushless: the motor JSON names the thermal model, the joint no-load 
   const auto& joint = j["joints"][0];
   CHECK_THAT(joint["joint_no_load_speed_rad_s"].get<double>(), WithinAbs(83.8, 0.05));
   CHECK_THAT(joint["continuous_torque_model"].get<std::string>(), Contains("thermal model"));
-  CHECK_THAT(joint["continuous_torque_Nm"].get<double>(), WithinRel(0.98 * 0.98 * 9 * 0.0276 * 9.5890, 1e-4));
+  CHECK_THAT(joint["continuous_torque_Nm"].get<double>(), WithinRel(0.98 * 0.98 * 9 * 0.0276 * 9.6037, 1e-4));
   // Driver text from the driver's own name, never the L298N's.
   for (const Check& c : v.checks) {
     CHECK_THAT(c.title, !Contains("L298"));
