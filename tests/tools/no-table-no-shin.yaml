@@ -254,7 +254,7 @@ transmission:
       driven_teeth: 45          # assumed: 3:1
       efficiency: 98 %          # assumed: a typical timing-belt stage
       installation_factor: 0.6  # assumed: as stage1
-      belt_width: 9 mm          # assumed: as stage1
+      belt_width: 15 mm         # assumed: stock HTD 3M width (the output stage carries 3x the torque)
   transmission_shaft:           # paper: "Transmission axis design", silver steel, ASME-elliptic
     material: silver_steel      # paper: machined in silver steel
     finish: ground              # assumed: silver steel is supplied as precision-ground bar
