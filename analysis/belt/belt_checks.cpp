@@ -367,7 +367,9 @@ nlohmann::json to_json(const TransmissionResult& r) {
   using nlohmann::json;
   json stages = json::array();
   for (const auto& st : r.stages) {
-    const BeltTensions& w = st.tensions[st.load_row];
+    // The operating table's load row (a design without a table has none: governing load only).
+    const bool row = st.load_row < st.tensions.size() && st.load_row < r.rows.size();
+    const BeltTensions& w = row ? st.tensions[st.load_row] : st.governing;
     const DriveGeometry& g = st.geometry;
     stages.push_back({{"name", st.spec.name},
                       {"belt", st.spec.belt.text},
@@ -387,7 +389,6 @@ nlohmann::json to_json(const TransmissionResult& r) {
                       {"belt_width_mm", st.spec.belt_width * 1e3},
                       {"rated_tension_N", st.rated_tension},
                       {"installation_factor", st.spec.installation_factor},
-                      {"load_row_input_rpm", r.rows[st.load_row].input_speed / kRpm},
                       {"effective_tension_N", w.effective},
                       {"tight_tension_N", w.tight},
                       {"slack_tension_N", w.slack},
@@ -398,6 +399,7 @@ nlohmann::json to_json(const TransmissionResult& r) {
                       {"governing_tight_tension_N", st.governing.tight},
                       {"governing_effective_tension_N", st.governing.effective},
                       {"governing_driver_torque_Nm", st.governing.driver_torque}});
+    if (row) stages.back()["load_row_input_rpm"] = r.rows[st.load_row].input_speed / kRpm;
   }
   json rows = json::array();
   for (const auto& row : r.rows)
