@@ -393,6 +393,7 @@ MassResult compute_body_mass_properties(const BodiesSpec& spec, const std::strin
     res.bodies.push_back(std::move(b));
   }
   res.optimized_shin_used = optimized_shin != nullptr && any_shin_part;
+  res.has_shin_part = any_shin_part;
   if (optimized_shin && !any_shin_part)
     res.warnings.push_back("an optimized shin mesh was passed but no part has optimized_shin: true; it was not used");
   if (!optimized_shin && any_shin_part)
@@ -425,7 +426,8 @@ MassResult compute_body_mass_properties(const design::Design& design, const mesh
     Check again = make_check(c.id, c.title, r.total_mass * design.gravity, c.limit, c.unit, c.sense);
     again.basis = c.basis;
     again.equation = c.equation;
-    again.inputs = {{"sum(m_body)", r.total_mass, "kg"}, {"g", design.gravity, "m/s^2"}, {"F_shin", c.limit, "N"}};
+    again.inputs = {{"sum(m_body)", r.total_mass, "kg"}, {"g", design.gravity, "m/s^2"},
+                    {c.inputs.size() > 2 ? c.inputs[2].name : std::string("F_shin"), c.limit, "N"}};
     c = again;
   }
   return r;
@@ -451,7 +453,7 @@ nlohmann::json to_json(const MassProperties& mp) {
 nlohmann::json to_json(const MassResult& res) {
   nlohmann::json j;
   j["total_mass_kg"] = res.total_mass;
-  j["optimized_shin_used"] = res.optimized_shin_used;
+  if (res.has_shin_part) j["optimized_shin_used"] = res.optimized_shin_used;
   j["bodies"] = nlohmann::json::array();
   for (const auto& b : res.bodies) {
     nlohmann::json jb = to_json(b.mp);

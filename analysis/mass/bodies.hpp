@@ -153,6 +153,7 @@ struct MassResult {
   std::vector<BodyResult> bodies;
   double total_mass = 0;           ///< [kg], all bodies
   bool optimized_shin_used = false;
+  bool has_shin_part = false;  ///< some part has optimized_shin: true (the JSON names the shin only then)
   std::vector<Check> checks;       ///< mass.total_weight (when weight_limit is given)
   std::vector<std::string> warnings;
   std::vector<std::string> notes;

@@ -53,8 +53,8 @@ int run_blue(const std::string& args, const fs::path& dir) {
 
 TEST_CASE("blue check: a design with no operating table and no shin has no check, note or text about either",
           "[tools][design][regression]") {
-  const fs::path d = scratch("no-table-no-shin");
-  const std::string design = std::string(BLUE_SOURCE_DIR) + "/tests/tools/no-table-no-shin.yaml";
+  const fs::path d = scratch("bare-biped");
+  const std::string design = std::string(BLUE_SOURCE_DIR) + "/tests/tools/bare-biped.yaml";
   const int rc = run_blue("check '" + design + "' --quiet --out '" + d.string() + "'", d);
   INFO(read(d / "run.err"));
   REQUIRE(rc <= 1);  // a verdict, pass or fail, not an error
