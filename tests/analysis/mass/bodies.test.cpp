@@ -101,7 +101,7 @@ TEST_CASE("bodies: bad sections are refused with file, line and field", "[analys
   CHECK_THROWS_WITH(load("bodies:\n  linkz: []\n"), Contains("linkz") && Contains("links"));
   CHECK_THROWS_WITH(load("bodies:\n  links:\n    - name: A\n      frame: 1\n      parts:\n"
                          "        - {name: p, purchased: {mass: 1 kg, shape: point}, solid: {shape: box, size: [1 mm, 1 mm, 1 mm]}}\n"),
-                    Contains("exactly one of mesh:, solid: or purchased:"));
+                    Contains("exactly one of mesh:, solid:, purchased: or inertial:"));
   CHECK_THROWS_WITH(load("bodies:\n  links:\n    - name: A\n      frame: 1\n      parts:\n"
                          "        - {name: p, material: pla, infill: 150 %, solid: {shape: box, size: [1 mm, 1 mm, 1 mm]}}\n"),
                     Contains("infill"));
