@@ -218,12 +218,16 @@ Run run_check(const design::Design& design, const Options& options, const Progre
   std::map<std::string, std::string> hashes;  // stage key -> hash of its declared inputs
   Context ctx{design, options, r, progress};
   ctx.hashes = &hashes;
-  const std::size_t n = sizeof kStages / sizeof kStages[0];
+  // The stages that exist for this design (the shin's only with a shin), in table order.
+  std::vector<const Stage*> stages;
+  for (const Stage* st : kStages)
+    if (!st->applies || st->applies(design)) stages.push_back(st);
+  const std::size_t n = stages.size();
   auto send = [&](ProgressEvent::Kind kind, std::size_t i, double seconds, std::string text) {
     if (options.quiet || !progress) return;
     ProgressEvent e;
     e.kind = kind;
-    e.stage = kStages[i]->key;
+    e.stage = stages[i]->key;
     e.index = i + 1;
     e.count = n;
     e.seconds = seconds;
@@ -231,7 +235,7 @@ Run run_check(const design::Design& design, const Options& options, const Progre
     progress(e);
   };
   for (std::size_t i = 0; i < n; ++i) {
-    const Stage& st = *kStages[i];
+    const Stage& st = *stages[i];
     StageRecord rec;
     rec.key = st.key;
     rec.title = st.title;

@@ -66,14 +66,18 @@ TransmissionResult run_belt_checks(const design::Design& design, const loads::Ac
   TransmissionResult r;
   const std::vector<StageRatio> ratios = t.ratios();
 
-  // 1) The design's operating point: its table at constant input power.
-  r.rows = speed_torque_table(t.input_speeds, t.input_power, ratios);
+  // 1) The design's operating point: its table at constant input power (when it states one).
+  const bool table = t.has_operating_table();
+  if (!table && !loads)
+    throw InputError(design.source_file + ": transmission: no operating table (input_power, input_speeds) and no "
+                     "dynamics result: nothing loads the belts; state the operating table or add the robot section");
+  if (table) r.rows = speed_torque_table(t.input_speeds, t.input_power, ratios);
   r.overall_ratio = 1.0;
   for (const StageRatio& s : ratios) r.overall_ratio *= s.ratio();
   r.load_row = 0;
   for (std::size_t i = 1; i < r.rows.size(); ++i)
     if (r.rows[i].input_torque > r.rows[r.load_row].input_torque) r.load_row = i;
-  {
+  if (table) {
     std::string eff;
     for (const StageSpec& s : t.stages) eff += (eff.empty() ? "" : ", ") + fixed(s.efficiency, 3);
     r.notes.push_back("speed/torque table (the design's operating point) at constant input power " +
@@ -90,7 +94,9 @@ TransmissionResult run_belt_checks(const design::Design& design, const loads::Ac
   } else {
     r.notes.push_back("no dynamics result: the transmission is checked on the design's operating point alone");
   }
-  r.load_cases.push_back(op);
+  if (table) r.load_cases.push_back(op);
+  if (r.load_cases.empty())
+    throw InputError(design.source_file + ": transmission: no operating table and the dynamics gave no load case");
   std::size_t g = 0;
   for (std::size_t i = 1; i < r.load_cases.size(); ++i)
     if (r.load_cases[i].input_torque > r.load_cases[g].input_torque) g = i;
@@ -99,7 +105,7 @@ TransmissionResult run_belt_checks(const design::Design& design, const loads::Ac
   r.load = reduce_through(gov.input_speed, gov.input_torque, ratios);
 
   // 3) The operating point must be within what the actuator delivers.
-  if (loads && loads->capability_at) {
+  if (table && loads && loads->capability_at) {
     const TableRow& w = r.rows[worst_row];
     const double cap = loads->capability_at(w.input_speed);
     Check f = make_check("transmission.operating_point",
@@ -125,7 +131,8 @@ TransmissionResult run_belt_checks(const design::Design& design, const loads::Ac
     StageResult st;
     st.spec = s;
     st.geometry = tooth_drive(*s.pitch, s.driver_teeth, s.driven_teeth, 0.0, s.belt.pitch_length);
-    st.rated_tension = rated_tension(*s.pitch, s.belt_width);
+    require(s.belt_width > 0, "belt_width", s.belt_width, "m", "must be > 0");
+    st.rated_tension = s.tension_per_width() * s.belt_width;
     for (const TableRow& row : r.rows)
       st.tensions.push_back(belt_tensions(row.shaft_torque[k], row.shaft_speed[k], st.geometry, s.installation_factor));
     st.load_row = r.load_row;
@@ -150,14 +157,14 @@ TransmissionResult run_belt_checks(const design::Design& design, const loads::Ac
 
     Check ten = make_check(id + ".tension", s.name + ": tight-side tension vs the belt's rated working tension",
                            w.tight, st.rated_tension, "N", Sense::at_most);
-    ten.basis = s.pitch->rating_source;
+    ten.basis = s.tension_rating_source();
     ten.equation = "T1 = (k + 1/2) Te, Te = 2 tau / d1 <= Ta/width x width";
     ten.inputs = {{"tau", w.driver_torque, "N*m"}, {"d1", st.geometry.pitch_diameter_1 * 1e3, "mm"},
                   {"Te", w.effective, "N"}, {"k", s.installation_factor, ""}, {"width", s.belt_width * 1e3, "mm"}};
     ten.load_case = gov.name;
     ten.torque = w.driver_torque;
     ten.notes.push_back("load case: " + gov.name + " (" + fixed(w.driver_torque, 3) + " N*m on the driver pulley)");
-    if (s.belt_width < 0.0254)
+    if (s.belt_width < 0.0254 && !std::isfinite(s.rating_per_width))
       ten.notes.push_back("the rating table says to derate widths under 1 in (cords at the edges are not complete "
                           "loops); the rating here is not derated, so it is optimistic");
     ten.notes.push_back("centrifugal tension neglected: belt speed " + fixed(w.belt_speed, 3) + " m/s");
@@ -219,7 +226,19 @@ TransmissionResult run_belt_checks(const design::Design& design, const loads::Ac
 
   // 6) Requirements the transmission can decide.
   const auto& req = design.requirements;
-  if (std::isfinite(req.min_output_speed) && std::isfinite(req.max_operating_torque)) {
+  if (!table && std::isfinite(req.max_operating_torque) && loads && loads->demand_joint_torque) {
+    // No operating table: the operating torque on the dynamics' demand only (the output speed is
+    // each joint's motor.<joint>.min_output_speed; there is no input power to judge).
+    Check tq = make_check("requirement.operating_torque", "Requirement: operating torque at the actuator output",
+                          *loads->demand_joint_torque, req.max_operating_torque, "N*m", Sense::at_most);
+    tq.basis = "requirements.max_operating_torque against the largest joint torque the trajectories demand";
+    tq.equation = "max over trajectories and joints of |tau_j| (inverse dynamics + damping)";
+    tq.inputs = {{"tau_peak", *loads->demand_joint_torque, "N*m"}};
+    tq.load_case = loads->demand_case;
+    tq.torque = *loads->demand_joint_torque;
+    r.checks.push_back(tq);
+  }
+  if (table && std::isfinite(req.min_output_speed) && std::isfinite(req.max_operating_torque)) {
     std::size_t fastest = 0;
     for (std::size_t i = 1; i < r.rows.size(); ++i)
       if (r.rows[i].output_speed > r.rows[fastest].output_speed) fastest = i;
@@ -348,7 +367,9 @@ nlohmann::json to_json(const TransmissionResult& r) {
   using nlohmann::json;
   json stages = json::array();
   for (const auto& st : r.stages) {
-    const BeltTensions& w = st.tensions[st.load_row];
+    // The operating table's load row (a design without a table has none: governing load only).
+    const bool row = st.load_row < st.tensions.size() && st.load_row < r.rows.size();
+    const BeltTensions& w = row ? st.tensions[st.load_row] : st.governing;
     const DriveGeometry& g = st.geometry;
     stages.push_back({{"name", st.spec.name},
                       {"belt", st.spec.belt.text},
@@ -368,7 +389,6 @@ nlohmann::json to_json(const TransmissionResult& r) {
                       {"belt_width_mm", st.spec.belt_width * 1e3},
                       {"rated_tension_N", st.rated_tension},
                       {"installation_factor", st.spec.installation_factor},
-                      {"load_row_input_rpm", r.rows[st.load_row].input_speed / kRpm},
                       {"effective_tension_N", w.effective},
                       {"tight_tension_N", w.tight},
                       {"slack_tension_N", w.slack},
@@ -379,6 +399,7 @@ nlohmann::json to_json(const TransmissionResult& r) {
                       {"governing_tight_tension_N", st.governing.tight},
                       {"governing_effective_tension_N", st.governing.effective},
                       {"governing_driver_torque_Nm", st.governing.driver_torque}});
+    if (row) stages.back()["load_row_input_rpm"] = r.rows[st.load_row].input_speed / kRpm;
   }
   json rows = json::array();
   for (const auto& row : r.rows)

@@ -38,15 +38,21 @@ TransmissionSpec parse_transmission(const design::DesignNode& n, const std::map<
   using design::Bound;
   n.expect_keys({"input_power", "input_speeds", "stages", "transmission_shaft", "internal_shaft", "paper"});
   TransmissionSpec t;
-  t.input_power = n.quantity("input_power", d::power);
-  t.input_speeds = n.quantity_list("input_speeds", d::angular_velocity);
-  if (t.input_speeds.empty()) n.fail("input_speeds", "needs at least one input speed");
+  // The operating table is optional, but comes whole: input_power with its input_speeds.
+  if (n.has("input_power") != n.has("input_speeds"))
+    n.fail(n.has("input_power") ? "input_speeds" : "input_power",
+           "the operating table needs both input_power and input_speeds (or neither: the dynamics loads the belts)");
+  if (n.has("input_power")) {
+    t.input_power = n.quantity("input_power", d::power);
+    t.input_speeds = n.quantity_list("input_speeds", d::angular_velocity);
+    if (t.input_speeds.empty()) n.fail("input_speeds", "needs at least one input speed");
+  }
   const design::DesignNode st = n.child("stages");
   if (st.size() < 1 || st.size() > 4)
     st.fail("", "needs 1 to 4 belt stages (motor -> ... -> output), got " + std::to_string(st.size()));
   for (const auto& e : st.elements()) {
     e.expect_keys({"name", "pitch", "belt", "driver_teeth", "driven_teeth", "efficiency", "installation_factor",
-                   "belt_width"});
+                   "belt_width", "rating", "rating_source"});
     StageSpec s;
     s.name = e.string("name");
     try {
@@ -64,6 +70,14 @@ TransmissionSpec parse_transmission(const design::DesignNode& n, const std::map<
     if (s.installation_factor < 0.5)
       e.fail("installation_factor", "must be >= 0.5 so that the slack side stays in tension (T2 = (k - 1/2) Te)");
     s.belt_width = e.quantity("belt_width", d::length);
+    if (e.has("rating")) {
+      s.rating_per_width = e.quantity("rating", d::force_per_length);
+      if (!e.has("rating_source"))
+        e.fail("rating", "a belt's own rating needs its rating_source (maker, document, date)");
+      s.rating_source = e.string("rating_source") + " (" + e.where("rating") + ")";
+    } else if (e.has("rating_source")) {
+      e.fail("rating_source", "only with rating: (the belt's own rated working tension per width)");
+    }
     // The belt must be long enough for the pulleys at some centre distance, and they must clear.
     try {
       const DriveGeometry g = tooth_drive(*s.pitch, s.driver_teeth, s.driven_teeth, 0.0, s.belt.pitch_length);
@@ -83,6 +97,8 @@ TransmissionSpec parse_transmission(const design::DesignNode& n, const std::map<
   }
   if (n.has("paper")) {
     const design::DesignNode p = n.child("paper");
+    if (!t.has_operating_table())
+      p.fail("table", "a printed table is compared with the operating table: state input_power and input_speeds");
     p.expect_keys({"table"});
     for (const auto& r : p.child("table").elements()) {
       r.expect_keys({"input", "axle", "output", "input_torque", "axle_torque", "output_torque"});

@@ -22,7 +22,7 @@ void stage_mass(Context& ctx, StageRecord& rec) {
   add_checks(ctx.results(), rec, m.checks);
   add_notes(ctx, rec.key, m.notes);
   add_notes(ctx, rec.key, m.warnings);
-  if (!shin) ctx.note(rec.key, "no optimized shin mesh: the shin's stand-in parts were weighed");
+  if (!shin && ctx.design.shin) ctx.note(rec.key, "no optimized shin mesh: the shin's stand-in parts were weighed");
   rec.detail = std::to_string(m.bodies.size()) + " bodies, total " + format_quantity(m.total_mass, "kg", 4) +
                (m.optimized_shin_used ? ", optimized shin mesh used" : "");
   ctx.results().mass = std::move(m);

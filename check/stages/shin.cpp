@@ -99,6 +99,7 @@ void stage_shin(Context& ctx, StageRecord& rec) {
 
 const Stage kShinStage{"shin", "Shin strength and stiffness (optimized and solid, every load case)",
                        /*reads=*/{"shin", "materials", "bodies"}, /*after=*/{"topopt", "dynamics"}, stage_shin,
-                       /*writes=*/[](const Run& from, Run& to) { to.shin_stress = from.shin_stress; }};
+                       /*writes=*/[](const Run& from, Run& to) { to.shin_stress = from.shin_stress; },
+    /*applies=*/has_shin};
 
 }  // namespace blue::check

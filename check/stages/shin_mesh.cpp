@@ -43,6 +43,7 @@ void stage_shin_mesh(Context& ctx, StageRecord& rec) {
 
 const Stage kShinMeshStage{"shin_mesh", "Shin surface mesh (shin.stl)",
                            /*reads=*/{}, /*after=*/{"topopt"}, stage_shin_mesh,
-                           /*writes=*/[](const Run& from, Run& to) { to.shin_mesh = from.shin_mesh; }};
+                           /*writes=*/[](const Run& from, Run& to) { to.shin_mesh = from.shin_mesh; },
+    /*applies=*/has_shin};
 
 }  // namespace blue::check

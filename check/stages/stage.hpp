@@ -69,7 +69,13 @@ struct Stage {
   void (*run)(Context&, StageRecord&);
   /// Its output ports: copies the Run fields it fills from `from` into `to`.
   void (*writes)(const Run& from, Run& to);
+  /// Whether the stage exists for this design at all (nullptr: always). A stage that does not
+  /// apply (the shin's, for a design without a shin) is neither run nor listed.
+  bool (*applies)(const design::Design&) = nullptr;
 };
+
+/// True when the design has a `shin:` section (the applies() of the shin stages).
+inline bool has_shin(const design::Design& d) { return d.shin.has_value(); }
 
 /// Marks the stage skipped with the reason.
 void skip(StageRecord& rec, const std::string& why);

@@ -108,6 +108,7 @@ ShinDesignStress analyse_shin_design_cases(const analysis::ShinSpec& spec, const
 
 const Stage kTopoptStage{"topopt", "Shin topology optimization",
                          /*reads=*/{"shin", "materials", "options.topopt"}, /*after=*/{}, stage_topopt,
-                         /*writes=*/[](const Run& from, Run& to) { to.topopt = from.topopt; }};
+                         /*writes=*/[](const Run& from, Run& to) { to.topopt = from.topopt; },
+    /*applies=*/has_shin};
 
 }  // namespace blue::check

@@ -21,13 +21,15 @@ void stage_transmission(Context& ctx, StageRecord& rec) {
   else
     ctx.note(rec.key, "no dynamics result: belts, shafts and printed parts are checked on the design's operating point");
   belt::TransmissionResult t = belt::run_transmission_checks(ctx.design, loads ? &*loads : nullptr);
+  if (!ctx.design.transmission->has_operating_table()) rec.title = "Belt stages, requirements, shafts and printed parts";
   add_checks(ctx.results(), rec, t.checks);
   add_notes(ctx, rec.key, t.notes);
   if (t.transmission_shaft) add_notes(ctx, rec.key, t.transmission_shaft->notes);
   if (t.internal_shaft) add_notes(ctx, rec.key, t.internal_shaft->notes);
   rec.detail = std::to_string(t.stages.size()) + " belt stages, governing load: " +
                t.load_cases[t.governing_case].name + ", overall ratio " + format_number(t.overall_ratio, 4) + ", " +
-               std::to_string(t.rows.size()) + " table rows, " + std::to_string(t.checks.size()) + " checks";
+               (t.rows.empty() ? std::string() : std::to_string(t.rows.size()) + " table rows, ") +
+               std::to_string(t.checks.size()) + " checks";
   ctx.results().transmission = std::move(t);
 }
 

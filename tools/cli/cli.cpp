@@ -152,6 +152,8 @@ const char* exit_code_text() {
          "print {\"error\": {\"kind\", \"message\", \"exit_code\"}} on stdout.";
 }
 
+void register_belts(CLI::App& app, Cli& cli);  // blue belts --list (cmd_catalogue.cpp)
+
 int run(int argc, const char* const* argv) {
   Cli cli;
   CLI::App app{
@@ -171,6 +173,7 @@ int run(int argc, const char* const* argv) {
   register_init(app, cli);
   register_migrate(app, cli);
   register_materials(app, cli);
+  register_belts(app, cli);
   register_belt(app, cli);
   register_shaft(app, cli);
   register_stress(app, cli);
