@@ -9,6 +9,9 @@ set(CMAKE_CXX_STANDARD 17)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
 set(CMAKE_CXX_EXTENSIONS OFF)
 set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+# Position-independent static libraries, so that the Python module (python/, a shared object)
+# links the same libraries as the program (Debian's default -fPIE is not enough for a shared object).
+set(CMAKE_POSITION_INDEPENDENT_CODE ON)
 
 option(BLUE_BUILD_TESTS "Build unit tests" ${PROJECT_IS_TOP_LEVEL})
 option(BLUE_BUILD_BENCH "Build benchmarks in tools/bench" ON)
@@ -32,6 +35,7 @@ add_subdirectory(analysis)
 add_subdirectory(topopt)
 add_subdirectory(reports)
 add_subdirectory(tools)
+add_subdirectory(python)  # `import blue` (pybind11), when pybind11 is found
 
 if(BLUE_BUILD_TESTS)
   enable_testing()
