@@ -17,6 +17,8 @@ void bind_design(py::module_& m);
 void bind_mass(py::module_& m);
 /// blue.TopoptResult, blue.topopt (python/bind_topopt.cpp).
 void bind_topopt(py::module_& m);
+/// blue.Run, blue.check (python/bind_check.cpp).
+void bind_check(py::module_& m);
 
 /// The Design a `design=` argument names: None (the embedded BLUE design), a path (str or
 /// os.PathLike, loaded with no overrides) or a blue.Design. Throws InputError otherwise.

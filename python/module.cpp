@@ -23,4 +23,5 @@ PYBIND11_MODULE(blue, m) {
   blue::python::bind_design(m);
   blue::python::bind_mass(m);
   blue::python::bind_topopt(m);
+  blue::python::bind_check(m);
 }
