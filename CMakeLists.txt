@@ -33,6 +33,7 @@ add_subdirectory(core)
 add_subdirectory(meshes)
 add_subdirectory(analysis)
 add_subdirectory(topopt)
+add_subdirectory(check)
 add_subdirectory(reports)
 add_subdirectory(tools)
 add_subdirectory(python)  # `import blue` (pybind11), when pybind11 is found
