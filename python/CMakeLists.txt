@@ -34,9 +34,7 @@ set_target_properties(blue_python PROPERTIES
   OUTPUT_NAME blue
   LIBRARY_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})
 target_include_directories(blue_python PRIVATE ${PROJECT_SOURCE_DIR})
-target_link_libraries(blue_python PRIVATE blue::analysis blue::topopt blue::meshes blue::core
-                                          nlohmann_json::nlohmann_json fmt::fmt)
-# INTERIM (python/check_entry.cpp): the pipeline is in blue_cli until blue::check lands.
-target_link_libraries(blue_python PRIVATE blue_cli)
+target_link_libraries(blue_python PRIVATE blue::reports blue::check blue::analysis blue::topopt blue::meshes
+                                          blue::core nlohmann_json::nlohmann_json fmt::fmt)
 target_compile_definitions(blue_python PRIVATE BLUE_VERSION="${PROJECT_VERSION}")
 blue_warnings(blue_python)

@@ -5,6 +5,7 @@
 #include <pybind11/stl.h>
 
 #include <cmath>
+#include <iostream>
 #include <memory>
 
 #include "core/check_result.hpp"
@@ -65,6 +66,43 @@ py::object check_by_id(const PyRun& r, const std::string& id) {
   for (const nlohmann::json& c : r.document.at("checks")) ids.push_back(c.at("id").get<std::string>());
   const std::string hint = nearest(id, ids);
   throw InputError("check id = " + id + ": not a check of this run" + (hint.empty() ? "" : "; did you mean " + hint + "?"));
+}
+
+const char* kind_name(check::ProgressEvent::Kind k) {
+  switch (k) {
+    case check::ProgressEvent::Kind::stage_started: return "stage_started";
+    case check::ProgressEvent::Kind::stage_finished: return "stage_finished";
+    case check::ProgressEvent::Kind::iteration: return "iteration";
+    case check::ProgressEvent::Kind::message: return "message";
+  }
+  return "message";
+}
+
+// progress=: None/False (none), True (the lines `blue check` prints, on stderr) or a callable
+// receiving each event as a dict (called with the GIL held).
+check::Progress progress_argument(const py::object& progress) {
+  if (progress.is_none() || (py::isinstance<py::bool_>(progress) && !progress.cast<bool>())) return {};
+  if (py::isinstance<py::bool_>(progress))
+    return [](const check::ProgressEvent& e) { std::cerr << e.text << std::endl; };
+  if (!PyCallable_Check(progress.ptr()))
+    throw InputError("progress = " + py::repr(progress).cast<std::string>() + ": expected True, False or a callable");
+  // The callable is shared by the copies of the Progress the library makes, which may be
+  // destroyed without the GIL: the last one takes it to release the callable.
+  const std::shared_ptr<py::object> callable(new py::object(progress), [](py::object* o) {
+    py::gil_scoped_acquire acquire;
+    delete o;
+  });
+  return [callable](const check::ProgressEvent& e) {
+    py::gil_scoped_acquire acquire;
+    py::dict d;
+    d["kind"] = kind_name(e.kind);
+    d["stage"] = e.stage;
+    d["index"] = e.index;
+    d["count"] = e.count;
+    d["seconds"] = e.seconds;
+    d["text"] = e.text;
+    (*callable)(d);
+  };
 }
 
 }  // namespace
@@ -137,23 +175,41 @@ void bind_check(py::module_& m) {
 
   m.def(
       "check",
-      [](const py::object& design, const std::string& topopt, bool progress) {
+      [](const py::object& design, const std::string& topopt, const py::object& progress, bool assumptions,
+         double assumption_step, const std::vector<std::string>& assumptions_under) {
         const std::shared_ptr<const design::Design> d = design_argument(design);
-        if (topopt != "2d" && topopt != "3d") throw InputError("topopt = " + topopt + ": must be '2d' or '3d'");
+        CheckRequest request;
+        if (topopt == "3d") request.options.topopt = check::TopoptMode::three_d;
+        else if (topopt != "2d") throw InputError("topopt = " + topopt + ": must be '2d' or '3d'");
+        request.progress = progress_argument(progress);
+        request.options.quiet = !request.progress;
+        require(std::isfinite(assumption_step) && assumption_step > 0 && assumption_step < 1, "assumption_step",
+                assumption_step, "", "must be in (0, 1) (a fraction: 0.1 moves each assumed value by 10 %)");
+        if (!assumptions_under.empty() && !assumptions) throw InputError("assumptions_under needs assumptions=True");
+        request.assumptions = assumptions;
+        request.assumption_step = assumption_step;
+        request.assumptions_under = assumptions_under;
         PyRun out;
         {
           py::gil_scoped_release release;
-          out.run = run_check_entry(*d, topopt == "3d", progress);
+          out.run = run_check_entry(*d, request);
           out.document = run_document(*out.run);
         }
         return out;
       },
-      py::arg("design") = py::none(), py::kw_only(), py::arg("topopt") = "2d", py::arg("progress") = false,
-      "check(design=None, *, topopt='2d', progress=False) -> Run\n\n"
-      "Every check of `blue check` on a design: None (the embedded BLUE design), a path or a\n"
-      "blue.Design (with its set= overrides). topopt: the shin optimization in '2d' or '3d'.\n"
-      "progress: print the stages' progress lines on stderr. A failing design is a Run whose\n"
-      "verdict is 'fail', not an exception; blue.InputError for bad input found by a stage,\n"
+      py::arg("design") = py::none(), py::kw_only(), py::arg("topopt") = "2d", py::arg("progress") = py::none(),
+      py::arg("assumptions") = false, py::arg("assumption_step") = 0.1,
+      py::arg("assumptions_under") = std::vector<std::string>{},
+      "check(design=None, *, topopt='2d', progress=None, assumptions=False, assumption_step=0.1,\n"
+      "      assumptions_under=[]) -> Run\n\n"
+      "Every check of `blue check` on a design (the check library, check::run_check): design is None\n"
+      "(the embedded BLUE design), a path or a blue.Design (with its set= overrides). topopt: the\n"
+      "shin optimization in '2d' or '3d'. progress: True prints the stages' progress lines on\n"
+      "stderr as `blue check` does; a callable receives each event as a dict {kind, stage, index,\n"
+      "count, seconds, text}. assumptions=True measures which checks each assumed value decides\n"
+      "(`blue check --assumptions`, about 150 s on BLUE; assumption_step is the relative step,\n"
+      "assumptions_under restricts it to design paths). A failing design is a Run whose verdict is\n"
+      "'fail', not an exception; blue.InputError for bad input found by a stage,\n"
       "blue.ComputationError when a solver fails.");
 }
 

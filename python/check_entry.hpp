@@ -1,25 +1,38 @@
 #pragma once
-/// The one place where `import blue` calls the check pipeline: blue.check runs
-/// run_check_entry() and serialises its value with run_document(). Everything else of the
-/// Python Run reads the fields of RunValue (checks, mass, motors, topopt).
+/// The one place where `import blue` calls the check library (blue::check): blue.check runs
+/// run_check_entry() and serialises its Run with run_document(). Everything else of the Python
+/// Run reads the fields of check::Run (checks, mass, motors, topopt).
+#include <functional>
 #include <memory>
+#include <string>
 
 #include <nlohmann/json.hpp>
 
 #include "analysis/design/design.hpp"
-#include "reports/results.hpp"
+#include "check/pipeline.hpp"
+#include "check/run.hpp"
 
 namespace blue::python {
 
 /// The value one run of every stage produces.
-using RunValue = reports::Results;
+using RunValue = check::Run;
 
-/// Runs every stage on `design` (the shin optimization in 3D when `three_d`), with progress
-/// lines on stderr when `progress`. Throws what the pipeline throws (InputError,
-/// ComputationError). Needs no GIL.
-std::shared_ptr<const RunValue> run_check_entry(const design::Design& design, bool three_d, bool progress);
+/// What blue.check(...) asks for.
+struct CheckRequest {
+  check::Options options;         ///< topopt 2d / 3d, quiet
+  check::Progress progress;       ///< empty: none
+  bool assumptions = false;       ///< measure the assumption register (`--assumptions`)
+  double assumption_step = 0.1;   ///< relative step of each assumed value
+  std::vector<std::string> assumptions_under;  ///< only values under these paths (empty: all)
+};
 
-/// The results.json document of a run (what `blue check --json` prints).
+/// Runs every stage on `design` (check::run_check) and adds what `blue check` adds before
+/// serialising (tools/cli/cmd_check.cpp): the design's review fields in the provenance, and the
+/// assumption register (sources only, or measured with request.assumptions). Throws what the
+/// check library throws (InputError, ComputationError).
+std::shared_ptr<const RunValue> run_check_entry(const design::Design& design, const CheckRequest& request);
+
+/// The results.json document of a run (what `blue check --json` prints: reports::to_json).
 nlohmann::json run_document(const RunValue& run);
 
 }  // namespace blue::python

@@ -11,9 +11,12 @@ import pytest
 import blue
 
 
+EVENTS = []
+
+
 @pytest.fixture(scope="module")
 def embedded_run():
-    return blue.check()
+    return blue.check(progress=EVENTS.append)
 
 
 @pytest.fixture(scope="module")
@@ -39,6 +42,13 @@ def test_check_gives_the_programs_verdict_and_checks(embedded_run, program_docum
         assert mine.keys() == theirs.keys()
         assert mine["value"] == pytest.approx(theirs["value"], rel=1e-9)
         assert mine["limit"] == pytest.approx(theirs["limit"], rel=1e-9)
+
+
+def test_progress_receives_every_stage(embedded_run):
+    started = [e["stage"] for e in EVENTS if e["kind"] == "stage_started"]
+    finished = [e["stage"] for e in EVENTS if e["kind"] == "stage_finished"]
+    assert started == finished == [s["key"] for s in embedded_run.stages]
+    assert all(e["text"] for e in EVENTS)
 
 
 def test_to_json_is_the_results_document(embedded_run, program_document):
