@@ -75,14 +75,18 @@ std::optional<double> rmin_argument(const py::handle& v, double h) {
   return *quantity_argument(v, "rmin", units::dim::none);
 }
 
-SimpResult run_topopt(const std::string& problem, const py::object& nelx_arg, const py::object& nely_arg,
+SimpResult run_topopt(const py::object& problem_arg, const py::object& nelx_arg, const py::object& nely_arg,
                       const py::object& nelz_arg, int dim, const py::object& design_arg, const py::object& volfrac,
                       const py::object& penal, const py::object& rmin, const py::object& filter,
-                      const std::string& optimizer, int max_iterations, double tolx, double move, double beta_max,
+                      const std::string& optimizer, const py::object& max_iterations_arg, double tolx, double move, double beta_max,
                       const py::object& min_member, const py::object& build_direction, const std::string& solver,
                       const py::object& progress) {
   if (dim != 2 && dim != 3) throw InputError("dim = " + std::to_string(dim) + ": must be 2 or 3");
   const bool three_d = dim == 3;
+  // `blue topopt 2d` follows top88.m (mbb, volfrac 0.5, sensitivity filter, 1000 iterations);
+  // `blue topopt 3d` top3d.m (cantilever, volfrac 0.3, density filter, 200 iterations).
+  const std::string problem = text_argument(problem_arg, "problem").value_or(three_d ? "cantilever" : "mbb");
+  const int max_iterations = int_argument(max_iterations_arg, "max_iterations", three_d ? 200 : 1000);
   // 1) The problem.
   std::optional<analysis::ShinSpec> shin;
   topopt::Problem p;
@@ -108,11 +112,12 @@ SimpResult run_topopt(const std::string& problem, const py::object& nelx_arg, co
   }
   // 2) The options: top88's defaults, the shin's from its design section, the arguments given.
   topopt::SimpOptions o;
-  o.volfrac = quantity_argument(volfrac, "volfrac", units::dim::none).value_or(shin ? shin->volume_fraction : 0.5);
+  o.volfrac = quantity_argument(volfrac, "volfrac", units::dim::none).value_or(shin ? shin->volume_fraction : (three_d ? 0.3 : 0.5));
   o.penal = quantity_argument(penal, "penal", units::dim::none).value_or(shin ? shin->penal : 3.0);
   o.rmin = rmin_argument(rmin, p.grid.h).value_or(shin ? analysis::shin_rmin_elements(*shin, p) : 1.5);
   const std::optional<std::string> ft = text_argument(filter, "filter");
-  o.filter = ft ? topopt::parse_filter(*ft) : (shin ? topopt::FilterKind::density : topopt::FilterKind::sensitivity);
+  o.filter = ft ? topopt::parse_filter(*ft)
+                : (shin || three_d ? topopt::FilterKind::density : topopt::FilterKind::sensitivity);
   o.optimizer = topopt::parse_optimizer(optimizer);
   o.max_iterations = max_iterations;
   o.tolx = tolx;
@@ -188,20 +193,22 @@ void bind_topopt(py::module_& m) {
                std::to_string(r.iterations) + " iterations>";
       });
 
-  m.def("topopt", &run_topopt, py::arg("problem") = "mbb", py::kw_only(), py::arg("nelx") = py::none(),
+  m.def("topopt", &run_topopt, py::arg("problem") = py::none(), py::kw_only(), py::arg("nelx") = py::none(),
         py::arg("nely") = py::none(), py::arg("nelz") = py::none(), py::arg("dim") = 2, py::arg("design") = py::none(),
         py::arg("volfrac") = py::none(), py::arg("penal") = py::none(), py::arg("rmin") = py::none(),
-        py::arg("filter") = py::none(), py::arg("optimizer") = "oc", py::arg("max_iterations") = 1000,
+        py::arg("filter") = py::none(), py::arg("optimizer") = "oc", py::arg("max_iterations") = py::none(),
         py::arg("tolx") = 0.01, py::arg("move") = 0.2, py::arg("beta_max") = 32.0, py::arg("min_member") = py::none(),
         py::arg("build_direction") = py::none(), py::arg("solver") = "auto", py::arg("progress") = py::none(),
-        "topopt(problem='mbb', *, nelx=None, nely=None, nelz=None, dim=2, design=None, volfrac=None,\n"
-        "       penal=None, rmin=None, filter=None, optimizer='oc', max_iterations=1000, tolx=0.01,\n"
+        "topopt(problem=None, *, nelx=None, nely=None, nelz=None, dim=2, design=None, volfrac=None,\n"
+        "       penal=None, rmin=None, filter=None, optimizer='oc', max_iterations=None, tolx=0.01,\n"
         "       move=0.2, beta_max=32.0, min_member=None, build_direction=None, solver='auto',\n"
         "       progress=None) -> TopoptResult\n\n"
         "SIMP minimum-compliance topology optimization, as `blue topopt 2d|3d`. problem: 'mbb' (top88's\n"
-        "half MBB beam, 2D), 'cantilever' (top88's 2D, or top3d's with dim=3) or 'shin' (the design's\n"
-        "`shin:` section; design=None is the embedded BLUE design). Defaults are top88's: nelx 60,\n"
-        "nely 20 (nelz 4 in 3D), volfrac 0.5, penal 3, rmin 1.5 elements, the sensitivity filter;\n"
+        "half MBB beam, 2D; the 2D default), 'cantilever' (top88's 2D, or top3d's with dim=3: the 3D\n"
+        "default) or 'shin' (the design's `shin:` section; design=None is the embedded BLUE design).\n"
+        "Defaults are top88's in 2D (nelx 60, nely 20, volfrac 0.5, penal 3, rmin 1.5 elements, the\n"
+        "sensitivity filter, 1000 iterations) and top3d's in 3D (nelz 4, volfrac 0.3, the density\n"
+        "filter, 200 iterations);\n"
         "the shin takes volfrac, penal, filter radius, min_member and build_direction from its design\n"
         "and the density filter. rmin: elements, or a str length ('3 mm'). filter: 'none',\n"
         "'sensitivity', 'density', 'heaviside'; optimizer: 'oc', 'mma', 'ccsaq'; solver: 'auto',\n"
