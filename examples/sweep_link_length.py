@@ -2,7 +2,7 @@
 """Sweep the femur length of a design and plot the robot's total mass against the worst
 utilisation of all its checks (`import blue`; matplotlib draws the figure).
 
-    cd build && python3 ../examples/sweep_link_length.py --out sweep.png
+    PYTHONPATH=build python3 examples/sweep_link_length.py --out sweep.png
     PYTHONPATH=build python3 examples/sweep_link_length.py --femur 180mm 200mm 220mm
 
 Each value is set with `set={"robot.dimensions.femur": ...}` as `blue check --set` does, so
