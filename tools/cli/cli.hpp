@@ -57,6 +57,7 @@ void register_topopt(CLI::App& app, Cli& cli);    // blue topopt 2d|3d
 void register_dynamics(CLI::App& app, Cli& cli);  // blue dynamics, blue motors, blue export urdf
 void register_fit(CLI::App& app, Cli& cli);       // blue fit (bench log -> identified parameters)
 void register_size(CLI::App& app, Cli& cli);      // blue size (design search: check/sizing)
+void register_diff(CLI::App& app, Cli& cli);      // blue diff (two designs or two results.json)
 
 /// A file the user names as an output (`blue init FILE`, `blue migrate OLD NEW`, `--stl`,
 /// `--stress-csv`, `blue export urdf|mjcf FILE`), checked before any work by the one write

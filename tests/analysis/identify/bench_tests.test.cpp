@@ -173,14 +173,14 @@ TEST_CASE("blue check: a tests: log outside the design's folder is refused unles
   // Default: refused, naming the entry, where the path leads and the flag that allows it.
   for (const std::string& log : std::vector<std::string>{"../elsewhere.csv", (dir / "elsewhere.csv").string(), "link.csv"}) {
     INFO("log: " << log);
-    CHECK_THROWS_WITH(cli::check_input_files(design_with(log)),
+    CHECK_THROWS_WITH(check::check_input_files(design_with(log)),
                       Contains("tests[0].log = " + log) && Contains("outside the design's folder") &&
                           Contains("--allow-outside-logs"));
-    CHECK_NOTHROW(cli::check_input_files(design_with(log), /*allow_outside_logs=*/true));
+    CHECK_NOTHROW(check::check_input_files(design_with(log), /*allow_outside_logs=*/true));
   }
-  CHECK_NOTHROW(cli::check_input_files(design_with("inside.csv")));
+  CHECK_NOTHROW(check::check_input_files(design_with("inside.csv")));
   // A folder or a FIFO named as a log is refused before anything runs.
   fs::create_directories(dir / "design" / "logs");
-  CHECK_THROWS_WITH(cli::check_input_files(design_with("logs")), Contains("tests[0].log") && Contains("is a directory"));
+  CHECK_THROWS_WITH(check::check_input_files(design_with("logs")), Contains("tests[0].log") && Contains("is a directory"));
   fs::remove_all(dir);
 }
