@@ -332,7 +332,7 @@ printed_parts:
   femur:
     title: Femur, lower section change
     material: pla_90            # paper: PLA, 90 % infill
-    strength: 60 MPa            # paper: 60 MPa in its femur equation
+    strength: 45 MPa            # assumed: printed PLA's tensile yield (Sy in the material library); the paper's 60 MPa is above PLA's Sut = 50 MPa, which makes the check invalid
     safety_factor: 2            # paper: 1/fs^2 = 1/4
     axial_force: 57.5 N         # paper: 57.5 N in its equation (its text says 13 N)
     area: 2.4e-4 m^2            # paper

@@ -30,7 +30,9 @@ const check::CheckResponse* response(const check::AssumptionRegister& r, const s
 
 TEST_CASE("assumption register: the femur's fibre distance and length move its allowable force as the equation says",
           "[tools][assumptions]") {
-  const design::Design d = design::load_embedded_design();
+  // PLA's Sut raised to 65 MPa so that the paper's femur strength of 60 MPa is a valid input
+  // (a strength above Sut makes the check invalid: analysis/materials/strength_validity.hpp).
+  const design::Design d = design::load_embedded_design({{"materials.pla_90.ultimate_strength", "65 MPa"}});
   check::Options po;
   po.quiet = true;
   const check::Run base = check::run_check(d, po);
@@ -44,7 +46,7 @@ TEST_CASE("assumption register: the femur's fibre distance and length move its a
   const auto* c = response(reg, "printed_parts.femur.fibre_distance", "femur.allowable_force");
   REQUIRE(c);
   CHECK(c->elasticity == Approx(1.0).epsilon(1e-9));
-  // BLUE's femur passes at utilisation 0.969; 10 % more fibre distance makes it fail.
+  // BLUE's femur (valid with that Sut) passes at utilisation 0.969; 10 % more fibre distance makes it fail.
   CHECK(c->verdict == Verdict::pass);
   CHECK(c->perturbed_verdict == Verdict::fail);
   const auto fibre = std::find_if(reg.assumptions.begin(), reg.assumptions.end(), [](const auto& a) {
