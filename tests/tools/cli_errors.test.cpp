@@ -16,6 +16,8 @@
 
 #include <nlohmann/json.hpp>
 
+#include "tests/tools/run_blue.hpp"
+
 #include "analysis/design/design.hpp"
 
 namespace fs = std::filesystem;
@@ -23,46 +25,12 @@ using Catch::Matchers::Contains;
 
 namespace {
 
-std::string read(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
-
-std::string quote(const std::string& s) {
-  std::string q = "'";
-  for (char c : s) q += c == '\'' ? std::string("'\\''") : std::string(1, c);
-  return q + "'";
-}
-
-fs::path scratch(const std::string& name) {
-  const fs::path d = fs::temp_directory_path() / ("blue-cli-errors-" + std::to_string(::getpid())) / name;
-  fs::remove_all(d);
-  fs::create_directories(d);
-  return d;
-}
-
-// One run of the built program: exit code, stdout, stderr.
-struct Run {
-  int code = -1;
-  std::string out, err;
-};
-
-// Runs `blue` with `args`, each passed as one argument (quoted for the shell here).
-Run run_blue(const std::vector<std::string>& args) {
-  static int n = 0;
-  const fs::path d = scratch("run" + std::to_string(n++));
-  std::string cmd = quote(BLUE_EXE);
-  for (const auto& a : args) cmd += " " + quote(a);
-  cmd += " >" + quote((d / "out").string()) + " 2>" + quote((d / "err").string());
-  const int rc = std::system(cmd.c_str());
-  Run r;
-  r.code = WIFEXITED(rc) ? WEXITSTATUS(rc) : -1;
-  r.out = read(d / "out");
-  r.err = read(d / "err");
-  return r;
-}
+std::string read(const fs::path& p) { return blue::test::read_file(p); }
+fs::path scratch(const std::string& name) { return blue::test::scratch_dir("blue-cli-errors", name); }
+using Run = blue::test::BlueRun;
+using blue::test::shell_quote;
+std::string quote(const std::string& s) { return shell_quote(s); }
+Run run_blue(const std::vector<std::string>& args) { return blue::test::run_blue_exe("blue-cli-errors", args); }
 
 // The error object a --json run must print on stdout: {"error": {"kind", "message", "exit_code"}}.
 nlohmann::json error_object(const Run& r) {

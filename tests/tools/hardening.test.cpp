@@ -19,6 +19,8 @@
 
 #include <nlohmann/json.hpp>
 
+#include "tests/tools/run_blue.hpp"
+
 #include "core/output_folder.hpp"
 
 namespace fs = std::filesystem;
@@ -26,45 +28,11 @@ using Catch::Matchers::Contains;
 
 namespace {
 
-std::string read(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
-
-std::string quote(const std::string& s) {
-  std::string q = "'";
-  for (char c : s) q += c == '\'' ? std::string("'\\''") : std::string(1, c);
-  return q + "'";
-}
-
-fs::path scratch(const std::string& name) {
-  const fs::path d = fs::temp_directory_path() / ("blue-hardening-" + std::to_string(::getpid())) / name;
-  fs::remove_all(d);
-  fs::create_directories(d);
-  return d;
-}
-
-struct Run {
-  int code = -1;  // exit code; 128 + N when killed by signal N
-  std::string out, err;
-};
-
-// Runs `blue` with `args` (each one argument), with `env` ("NAME=value ...") before it.
+std::string read(const fs::path& p) { return blue::test::read_file(p); }
+fs::path scratch(const std::string& name) { return blue::test::scratch_dir("blue-hardening", name); }
+using Run = blue::test::BlueRun;
 Run run_blue(const std::vector<std::string>& args, const std::string& env = "") {
-  static int n = 0;
-  const fs::path d = scratch("run" + std::to_string(n++));
-  std::string cmd = env.empty() ? std::string() : "env " + env + " ";
-  cmd += quote(BLUE_EXE);
-  for (const auto& a : args) cmd += " " + quote(a);
-  cmd += " </dev/null >" + quote((d / "out").string()) + " 2>" + quote((d / "err").string());
-  const int rc = std::system(cmd.c_str());
-  Run r;
-  r.code = WIFEXITED(rc) ? WEXITSTATUS(rc) : 128 + WTERMSIG(rc);
-  r.out = read(d / "out");
-  r.err = read(d / "err");
-  return r;
+  return blue::test::run_blue_exe("blue-hardening", args, env);
 }
 
 // The --json error object on stdout; the run must have printed exactly one JSON document.
