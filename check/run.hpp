@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "analysis/belt/belt_checks.hpp"
+#include "analysis/dynamics/motion.hpp"
 #include "analysis/dynamics/motors.hpp"
 #include "analysis/identify/bench_tests.hpp"
 #include "analysis/mass/bodies.hpp"
@@ -117,6 +118,9 @@ struct Run {
   /// the "robot" stage and read by every later stage that needs it. Not serialised (robot.urdf
   /// and robot.xml are its files).
   std::optional<dynamics::BuiltRobot> robot;
+  /// The design's motions solved on its own feet (floating base, contact inverse dynamics), in
+  /// the design's order; JSON "motions". Empty without `contacts:` and `motions:`.
+  std::optional<std::vector<dynamics::MotionResult>> motions;
   std::optional<dynamics::MotorVerdict> motors;     ///< dynamics, simulations, verdict; JSON "motors"
   std::optional<std::string> urdf;                  ///< robot.urdf text; JSON "urdf" (summary)
   std::optional<std::string> mjcf;                  ///< robot.xml (MJCF) text (artifact only)

@@ -53,6 +53,18 @@ nlohmann::json to_json(const Check& c) {
   if (!c.action.empty()) j["action"] = c.action;
   if (!c.load_case.empty()) j["load_case"] = c.load_case;
   if (c.torque) j["torque_Nm"] = ensure_finite(*c.torque, "results.json", c.id + ".torque_Nm");
+  if (c.governing_load) {
+    const Check::GoverningLoad& g = *c.governing_load;
+    j["demand_Nm"] = ensure_finite(g.demand, "results.json", c.id + ".demand_Nm");
+    j["capacity_Nm"] = ensure_finite(g.capacity, "results.json", c.id + ".capacity_Nm");
+    j["governing"] = g.capped ? "capacity" : "demand";
+    j["load_case_motion"] = g.motion;
+    j["load_case_phase"] = g.phase >= 0 ? json(g.phase) : json(nullptr);
+    j["load_case_contacts"] = g.phase_contacts;
+    j["load_case_t_s"] = ensure_finite(g.time, "results.json", c.id + ".load_case_t_s");
+    j["stance_model"] = g.stance_model;
+    j["at_joint_stop"] = g.at_stop;
+  }
   if (c.paper_value) {
     j["paper_value"] = ensure_finite(*c.paper_value, "results.json", c.id + ".paper_value");
     const auto d = c.paper_difference();

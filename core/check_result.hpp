@@ -74,6 +74,24 @@ struct Check {
   std::string load_case;
   /// The torque of that load case at this component [N·m] (SI), when it has one.
   std::optional<double> torque;
+  /// The governing load, one rule for every check that carries a load: the demand (the
+  /// largest joint torque the design's motions ask of the actuator that loads the component,
+  /// from the contact inverse dynamics), the capacity (what that actuator delivers at its
+  /// driver's current limit), and the one that governs (the smaller: a component never sees
+  /// more than its actuator can put through it). All joint torques [N·m]; unset when the
+  /// check takes no load from the motions.
+  struct GoverningLoad {
+    double demand = 0;           ///< [N·m]
+    double capacity = 0;         ///< [N·m]
+    bool capped = false;         ///< the capacity governs (demand > capacity)
+    std::string motion;          ///< the motion (or trajectory) of the demand
+    int phase = -1;              ///< its phase index (-1: none, a clamped trajectory)
+    std::string phase_contacts;  ///< that phase's contacts ("both", "right", ...)
+    double time = 0;             ///< [s] in the motion
+    std::string stance_model;    ///< "point", "flat" or "clamped": the feet the demand stood on
+    bool at_stop = false;        ///< the motion reaches a joint stop (the verdict rests on it)
+  };
+  std::optional<GoverningLoad> governing_load;
   /// Root cause: checks that restate one limit share a cause_id (e.g. the peak-torque,
   /// envelope and peak-current checks of one actuator are one torque limit), and `cause` says
   /// in one line what that limit is. Empty: the check is its own cause. Set by the stage that

@@ -1,6 +1,8 @@
 // The JSON of a design check's Run (results.json): see results.hpp.
 #include "reports/results.hpp"
 
+#include "analysis/dynamics/motion_json.hpp"
+
 #include <cmath>
 
 #include "core/input_error.hpp"
@@ -167,6 +169,17 @@ nlohmann::json to_json(const Results& r) {
   if (r.shin_stress) j["shin"] = shin_stress_json(*r.shin_stress);
   if (r.mass) j["mass"] = mass::to_json(*r.mass);
   if (r.bench) j["bench_tests"] = to_json(*r.bench);
+  if (r.motions) {
+    // Each motion's summary (the per-sample series: `blue dynamics motion --json`).
+    nlohmann::json ms = nlohmann::json::array();
+    for (const dynamics::MotionResult& m : *r.motions) {
+      nlohmann::json o = dynamics::to_json(m);
+      o.erase("samples");
+      o["name"] = m.name;
+      ms.push_back(std::move(o));
+    }
+    j["motions"] = std::move(ms);
+  }
   if (r.motors) j["motors"] = dynamics::to_json(*r.motors);
   if (r.assumptions) j["assumptions"] = to_json(*r.assumptions);
   if (r.urdf) j["urdf"] = {{"file", "robot.urdf"}, {"bytes", r.urdf->size()}};

@@ -602,12 +602,47 @@ void bench_tables(const BenchTestsResult& b, std::vector<Table>& out) {
 
 }  // namespace
 
+// The design's motions on the robot's own feet: phases, consistency with the contacts, and the
+// largest joint torque and foot moment each asks for.
+void motions_table(const std::vector<dynamics::MotionResult>& motions, std::vector<Table>& out) {
+  if (motions.empty()) return;
+  Table t;
+  t.id = "tab-motions";
+  t.title = "Motions on the robot's own feet";
+  t.caption = "Each motion of the design with its phases (feet on the ground, duration), solved on the floating-base "
+              "robot by contact inverse dynamics. Consistent: the contacts carry the motion (point feet no moment, no "
+              "pull, inside the friction cone); otherwise the residual is the wrench they cannot carry, and every check "
+              "the motion governs says so. The torque and speed checks of the motors and every structural check take "
+              "their demand from these motions.";
+  t.header = {"motion", "phases", "consistent", "residual [N·m or N]", "largest |τ| [N·m]", "at joint",
+              "largest foot moment [N·m]", "joint stops"};
+  t.numeric = {false, false, false, true, true, false, true, false};
+  for (const dynamics::MotionResult& m : motions) {
+    std::string phases;
+    for (const dynamics::PhaseSpec& p : m.phases)
+      phases += (phases.empty() ? "" : ", ") + p.contacts + " " + format_number(p.duration, 3) + " s";
+    Eigen::Index jmax = 0;
+    const double tmax = m.peak_tau.size() ? m.peak_tau.maxCoeff(&jmax) : 0.0;
+    double fm = 0;
+    for (double x : m.max_foot_moment) fm = std::max(fm, x);
+    std::string stops;
+    for (const dynamics::JointStopHit& h : m.stops)
+      stops += (stops.empty() ? "" : ", ") + m.joint_names[static_cast<std::size_t>(h.joint)] + " at t = " +
+               format_number(h.t, 3) + " s";
+    t.rows.push_back({m.name, phases, m.feasible ? "yes" : "no", format_number(m.max_residual, 3),
+                      format_number(tmax, 4), m.peak_tau.size() ? m.joint_names[static_cast<std::size_t>(jmax)] : "",
+                      format_number(fm, 3), stops.empty() ? "none" : stops});
+  }
+  out.push_back(t);
+}
+
 std::vector<Table> tables(const Results& results) {
   std::vector<Table> out;
   // [stage tables]
   if (results.transmission) transmission_tables(*results.transmission, out);
   if (results.topopt) topopt_table(*results.topopt, results.shin_mesh, out);
   if (results.mass) mass_tables(*results.mass, out);
+  if (results.motions) motions_table(*results.motions, out);
   if (results.bench) bench_tables(*results.bench, out);
   return out;
 }

@@ -97,9 +97,16 @@ TransmissionResult run_belt_checks(const design::Design& design, const loads::Ac
   if (table) r.load_cases.push_back(op);
   if (r.load_cases.empty())
     throw InputError(design.source_file + ": transmission: no operating table and the dynamics gave no load case");
-  std::size_t g = 0;
-  for (std::size_t i = 1; i < r.load_cases.size(); ++i)
-    if (r.load_cases[i].input_torque > r.load_cases[g].input_torque) g = i;
+  // The one rule (analysis/loads/actuator_loads.hpp): the dynamics' capped demand governs when
+  // there is one; else the largest stated case.
+  std::size_t g = r.load_cases.size();
+  for (std::size_t i = 0; i < r.load_cases.size(); ++i)
+    if (r.load_cases[i].is_demand) { g = i; break; }
+  if (g == r.load_cases.size()) {
+    g = 0;
+    for (std::size_t i = 1; i < r.load_cases.size(); ++i)
+      if (r.load_cases[i].input_torque > r.load_cases[g].input_torque) g = i;
+  }
   r.governing_case = g;
   const loads::LoadCase& gov = r.load_cases[g];
   r.load = reduce_through(gov.input_speed, gov.input_torque, ratios);
@@ -360,6 +367,10 @@ TransmissionResult run_transmission_checks(const design::Design& design, const l
       r.checks.push_back(c);
     }
   }
+  // Every check on the governing case reports the governing load (demand, capacity, which).
+  if (loads && loads->governing_load && gov.is_demand)
+    for (Check& c : r.checks)
+      if (c.load_case == gov.name || c.load_case == loads->demand_case) c.governing_load = loads->governing_load;
   return r;
 }
 

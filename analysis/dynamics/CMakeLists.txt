@@ -15,5 +15,6 @@ target_sources(blue_analysis PRIVATE
   ${CMAKE_CURRENT_SOURCE_DIR}/chain_tree.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/contact.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/motion.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/motion_demand.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/impact.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/motion_json.cpp)

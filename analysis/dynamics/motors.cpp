@@ -255,6 +255,28 @@ MotorVerdict motor_verdict(const Model& model, const std::vector<Actuator>& act,
   }
   if (v.counterpart.empty()) v.counterpart.assign(n, -1), v.mirror_sign.assign(n, 1.0);
   if (zero.valid()) v.zero_input = zero.get();
+  // The robot as it stands: the demands from the design's motions on its own feet.
+  const bool on_motions = options.motions && !options.motions->empty();
+  if (on_motions) {
+    v.motion_demands = *options.motions;
+    std::string names;
+    for (const MotionDemand& md : v.motion_demands) names += (names.empty() ? "" : ", ") + md.motion;
+    v.notes.push_back("demands: the torque, speed, current and hold checks take the design's motions (" + names +
+                      ") on the robot's own feet (floating base, contact inverse dynamics); the reference "
+                      "trajectories run on the clamped-shin model (the stance shin bolted to the world) and give only "
+                      "its figures" +
+                      std::string(options.stance_clamped ? " and the tracking checks (the stance foot is clamped)"
+                                                         : ": a point or flat foot cannot carry the moment that clamp "
+                                                           "supplies, so no verdict rests on them (the tracking checks "
+                                                           "need a closed loop on the floating base, which the toolkit "
+                                                           "does not simulate)"));
+    for (const MotionDemand& md : v.motion_demands)
+      if (!md.feasible)
+        v.notes.push_back("motion " + md.motion + " is not consistent with its contacts (largest residual " +
+                          fmt(md.max_residual, 4) + " N*m or N): its torques are the contact solution's least-squares "
+                          "answer, and every check it governs says so");
+  }
+  const bool tracking_checks = !on_motions || options.stance_clamped;
 
   // Checks, joint by joint.
   for (int j = 0; j < n; ++j) {
@@ -278,10 +300,34 @@ MotorVerdict motor_verdict(const Model& model, const std::vector<Actuator>& act,
         }
       return std::make_pair(best, name);
     };
-    const auto [peak_tau, peak_tau_run] = worst([](const JointDemand& d) { return d.peak_torque; });
-    const auto [rms_tau, rms_tau_run] = worst([](const JointDemand& d) { return d.rms_torque; });
-    const auto [peak_w, peak_w_run] = worst([](const JointDemand& d) { return d.peak_speed; });
-    const auto [env, env_run] = worst([](const JointDemand& d) { return d.envelope_ratio; });
+    // Over the motions instead (on_motions): the value, and where it governs.
+    struct Governing {
+      double value = -1;
+      std::string name;
+      const MotionDemand* motion = nullptr;
+      MotionInstant at;
+    };
+    auto worst_motion = [&](auto get) {
+      Governing g;
+      for (const MotionDemand& md : v.motion_demands) {
+        const auto [x, at] = get(md.joint[static_cast<std::size_t>(j)]);
+        if (x > g.value || !std::isfinite(x)) {
+          g = {x, "motion " + md.motion, &md, at};
+          if (!std::isfinite(x)) break;
+        }
+      }
+      return g;
+    };
+    auto from_runs = [](const std::pair<double, std::string>& p) { return Governing{p.first, p.second, nullptr, {}}; };
+    const Governing g_peak = on_motions ? worst_motion([](const MotionJointDemand& d) { return std::make_pair(d.peak_torque, d.peak_torque_at); })
+                                        : from_runs(worst([](const JointDemand& d) { return d.peak_torque; }));
+    const Governing g_rms = on_motions ? worst_motion([](const MotionJointDemand& d) { return std::make_pair(d.rms_torque, MotionInstant{}); })
+                                       : from_runs(worst([](const JointDemand& d) { return d.rms_torque; }));
+    const Governing g_speed = on_motions ? worst_motion([](const MotionJointDemand& d) { return std::make_pair(d.peak_speed, d.peak_speed_at); })
+                                         : from_runs(worst([](const JointDemand& d) { return d.peak_speed; }));
+    const Governing g_env = on_motions ? worst_motion([](const MotionJointDemand& d) { return std::make_pair(d.envelope_ratio, d.envelope_at); })
+                                       : from_runs(worst([](const JointDemand& d) { return d.envelope_ratio; }));
+    const double peak_tau = g_peak.value, rms_tau = g_rms.value, peak_w = g_speed.value, env = g_env.value;
     const auto [err, err_run] = worst([](const JointDemand& d) { return d.peak_tracking_error; });
     const auto [satf, satf_run] = worst([](const JointDemand& d) { return d.saturated_fraction; });
     const double Kt = a.torque_per_amp();
@@ -308,6 +354,36 @@ MotorVerdict motor_verdict(const Model& model, const std::vector<Actuator>& act,
       ch.cause = why;
       ch.action = what_to_do;
     };
+    // The load each torque check rests on: where its demand is reached, on which feet.
+    auto load_of = [&](Check& ch, const Governing& g, double demand) {
+      Check::GoverningLoad gl;
+      gl.demand = demand;
+      gl.capacity = stall;
+      gl.capped = demand > stall;
+      gl.motion = g.motion ? g.motion->motion : g.name;
+      if (g.motion) {
+        const auto ph = static_cast<std::size_t>(g.at.phase);
+        gl.phase = g.at.phase;
+        gl.time = g.at.time;
+        gl.phase_contacts = ph < g.motion->phase_contacts.size() ? g.motion->phase_contacts[ph] : "";
+        gl.stance_model = ph < g.motion->phase_stance.size() ? g.motion->phase_stance[ph] : "";
+        gl.at_stop = g.motion->joint[static_cast<std::size_t>(j)].at_stop;
+        ch.load_case = gl.motion + ", phase " + std::to_string(gl.phase) + " (" + gl.phase_contacts + "), t = " +
+                       fmt(gl.time, 4) + " s";
+        if (!g.motion->feasible)
+          ch.notes.push_back("the governing motion " + g.motion->motion + " is not consistent with its contacts "
+                             "(residual " + fmt(g.motion->max_residual, 4) + "): the demand is its least-squares answer");
+        if (gl.at_stop) ch.notes.push_back("the governing motion " + g.motion->motion + " passes " + who +
+                                           "'s joint stop: the verdict rests on a motion beyond the joint's range");
+      } else {
+        gl.stance_model = "clamped";
+        ch.load_case = g.name.empty() ? std::string() : "trajectory " + g.name;
+      }
+      ch.governing_load = gl;
+    };
+    auto governing_note = [&](Check& ch, const Governing& g, const char* what) {
+      ch.notes.push_back(std::string(what) + (g.motion ? g.name : "trajectory: " + g.name));
+    };
     Check c = make_check(id + "peak_torque", who + ": peak joint torque vs stall torque through the reduction", peak_tau,
                          stall, "N*m", Sense::at_most, 0.1);
     c.basis = std::string("inverse dynamics (RNEA + β q̇) along the reference; ") +
@@ -316,7 +392,8 @@ MotorVerdict motor_verdict(const Model& model, const std::vector<Actuator>& act,
               " through N = N_gear N_belt";
     c.equation = "max|τ| <= η N kφ min(I_lim, (Vs - V0) / (R + r_d))";
     c.inputs = motor_inputs;
-    c.notes.push_back("governing trajectory: " + peak_tau_run);
+    governing_note(c, g_peak, "governing ");
+    load_of(c, g_peak, peak_tau);
     set_cause(c, id + "torque_limit", torque_cause, torque_action);
     v.checks.push_back(c);
 
@@ -328,7 +405,8 @@ MotorVerdict motor_verdict(const Model& model, const std::vector<Actuator>& act,
     c.equation = "RMS τ <= η N kφ min(I_cont,motor, I_DC,driver)";
     c.inputs = {q_("η N kφ", Kt, "N*m/A"), q_("I_cont,motor", a.motor.continuous_current, "A"),
                 q_("I_DC,driver", a.driver.continuous_current, "A")};
-    c.notes.push_back("governing trajectory: " + rms_tau_run);
+    governing_note(c, g_rms, "governing ");
+    load_of(c, g_rms, rms_tau);
     set_cause(c, id + "continuous_torque", cont_cause, cont_action);
     v.checks.push_back(c);
 
@@ -346,7 +424,8 @@ MotorVerdict motor_verdict(const Model& model, const std::vector<Actuator>& act,
       c.inputs = {q_("Vs - V0", a.driver.supply_voltage - a.driver.drop_offset, "V"),
                   q_("kφ", a.motor.torque_constant, "N*m/A"), q_("N", a.reduction(), "")};
     }
-    c.notes.push_back("governing trajectory: " + peak_w_run);
+    governing_note(c, g_speed, "governing ");
+    load_of(c, g_speed, peak_tau);
     v.checks.push_back(c);
 
     c = make_check(id + "envelope", who + ": operating points inside the torque-speed envelope",
@@ -355,7 +434,8 @@ MotorVerdict motor_verdict(const Model& model, const std::vector<Actuator>& act,
               " line at the supply voltage minus the " + a.driver.name + " drop, clipped at the current limit";
     c.equation = "max over t of τ(t) / τ_envelope(q̇(t)) <= 1";
     c.inputs = motor_inputs;
-    c.notes.push_back("governing trajectory: " + env_run);
+    governing_note(c, g_env, "governing ");
+    load_of(c, g_env, peak_tau);
     if (!std::isfinite(env)) c.notes.push_back("a demanded torque lies beyond the no-load speed (envelope gives none)");
     set_cause(c, id + "torque_limit", torque_cause, torque_action);
     v.checks.push_back(c);
@@ -367,6 +447,7 @@ MotorVerdict motor_verdict(const Model& model, const std::vector<Actuator>& act,
     c.equation = "max|i| = max|τ| / (η N kφ) <= I_peak,driver";
     c.inputs = {q_("max|τ|", peak_tau, "N*m"), q_("η N kφ", Kt, "N*m/A")};
     set_cause(c, id + "torque_limit", torque_cause, torque_action);
+    load_of(c, g_peak, peak_tau);
     v.checks.push_back(c);
 
     const double i_cont = std::min(a.motor.continuous_current, a.driver.continuous_current);
@@ -378,45 +459,70 @@ MotorVerdict motor_verdict(const Model& model, const std::vector<Actuator>& act,
     c.equation = "RMS i <= min(I_cont,motor, I_DC,driver)";
     c.inputs = {q_("RMS τ", rms_tau, "N*m"), q_("η N kφ", Kt, "N*m/A")};
     set_cause(c, id + "continuous_torque", cont_cause, cont_action);
+    load_of(c, g_rms, rms_tau);
     v.checks.push_back(c);
 
-    // Standing on the other leg: the counterpart's gravity torque in the mirrored posture.
-    double hold = std::abs(v.static_hold[j]);
-    std::string hold_stance = "standing on " + spec.robot.base_body;
-    if (m >= 0 && mspec) {
-      Data data(model);
-      gravity_torques(model, data, mspec->robot.standing);
-      if (std::abs(data.G[m]) > hold) hold = std::abs(data.G[m]), hold_stance = "standing on the other leg (mirror image)";
-    }
-    c = make_check(id + "static_hold", who + ": gravity torque standing vs continuous torque", hold,
-                   cont, "N*m", Sense::at_most, 0.1);
-    c.notes.push_back("governing stance: " + hold_stance);
-    c.basis = "G(q) of the Euler-Lagrange model in the design's standing posture, held indefinitely";
-    c.equation = "|G_j(q_standing)| <= η N kφ min(I_cont,motor, I_DC,driver)";
-    c.inputs = {q_("q_standing", spec.robot.standing[j] * kDeg, "deg")};
-    v.checks.push_back(c);
-
-    c = make_check(id + "tracking_error", who + ": closed-loop tracking error with voltage/current limits", err * kDeg,
-                   spec.control.tracking_tolerance * kDeg, "deg", Sense::at_most, 0.0);
-    c.equation = "max|q - qd| <= tolerance";
-    if (spec.control.type == "joint_pd") {
-      c.basis = "joint PD with inverse-dynamics feed-forward along the reference; motor saturation applied";
-      c.inputs = {q_("kp", spec.control.kp[j], "N*m/rad"), q_("kd", spec.control.kd[j], "N*m*s/rad"),
-                  q_("saturated share", satf, "")};
+    if (on_motions) {
+      // The static hold: the largest torque of the motions that hold the posture still.
+      Governing hold;
+      for (const MotionDemand& md : v.motion_demands)
+        if (md.holds_still && md.joint[static_cast<std::size_t>(j)].peak_torque > hold.value)
+          hold = {md.joint[static_cast<std::size_t>(j)].peak_torque, "motion " + md.motion, &md,
+                  md.joint[static_cast<std::size_t>(j)].peak_torque_at};
+      if (hold.motion) {
+        c = make_check(id + "static_hold", who + ": torque holding the posture vs continuous torque", hold.value, cont,
+                       "N*m", Sense::at_most, 0.1);
+        c.notes.push_back("governing stance: " + hold.name + " (" +
+                          hold.motion->phase_contacts[static_cast<std::size_t>(hold.at.phase)] + ")");
+        c.basis = "contact inverse dynamics of the floating-base robot on its own feet, the posture held indefinitely";
+        c.equation = "max |τ_j| holding still <= η N kφ min(I_cont,motor, I_DC,driver)";
+        c.inputs = {q_("q_standing", spec.robot.standing[j] * kDeg, "deg")};
+        load_of(c, hold, hold.value);
+        v.checks.push_back(c);
+      }
     } else {
-      c.basis = "feedback linearization (computed torque), kp, kd from the control poles; motor saturation applied";
-      c.inputs = {q_("kp", v.gains.kp, "1/s^2"), q_("kd", v.gains.kd, "1/s"), q_("saturated share", satf, "")};
+      // Standing on the other leg: the counterpart's gravity torque in the mirrored posture.
+      double hold = std::abs(v.static_hold[j]);
+      std::string hold_stance = "standing on " + spec.robot.base_body;
+      if (m >= 0 && mspec) {
+        Data data(model);
+        gravity_torques(model, data, mspec->robot.standing);
+        if (std::abs(data.G[m]) > hold) hold = std::abs(data.G[m]), hold_stance = "standing on the other leg (mirror image)";
+      }
+      c = make_check(id + "static_hold", who + ": gravity torque standing vs continuous torque", hold,
+                     cont, "N*m", Sense::at_most, 0.1);
+      c.notes.push_back("governing stance: " + hold_stance);
+      c.basis = "G(q) of the Euler-Lagrange model in the design's standing posture, held indefinitely";
+      c.equation = "|G_j(q_standing)| <= η N kφ min(I_cont,motor, I_DC,driver)";
+      c.inputs = {q_("q_standing", spec.robot.standing[j] * kDeg, "deg")};
+      load_of(c, Governing{hold, hold_stance, nullptr, {}}, hold);
+      c.load_case = hold_stance;
+      v.checks.push_back(c);
     }
-    c.notes.push_back("governing trajectory: " + err_run);
-    if (satf > 0) c.notes.push_back("commands clipped during " + fmt(100 * satf, 3) + " % of " + satf_run);
-    v.checks.push_back(c);
-
+    if (tracking_checks) {
+      c = make_check(id + "tracking_error", who + ": closed-loop tracking error with voltage/current limits", err * kDeg,
+                     spec.control.tracking_tolerance * kDeg, "deg", Sense::at_most, 0.0);
+      c.equation = "max|q - qd| <= tolerance";
+      if (spec.control.type == "joint_pd") {
+        c.basis = "joint PD with inverse-dynamics feed-forward along the reference; motor saturation applied";
+        c.inputs = {q_("kp", spec.control.kp[j], "N*m/rad"), q_("kd", spec.control.kd[j], "N*m*s/rad"),
+                    q_("saturated share", satf, "")};
+      } else {
+        c.basis = "feedback linearization (computed torque), kp, kd from the control poles; motor saturation applied";
+        c.inputs = {q_("kp", v.gains.kp, "1/s^2"), q_("kd", v.gains.kd, "1/s"), q_("saturated share", satf, "")};
+      }
+      c.notes.push_back("governing trajectory: " + err_run);
+      load_of(c, Governing{err, err_run, nullptr, {}}, peak_tau);
+      if (satf > 0) c.notes.push_back("commands clipped during " + fmt(100 * satf, 3) + " % of " + satf_run);
+      v.checks.push_back(c);
+    }
     const double w_rms = envelope_speed_at(a, rms_tau);
     c = make_check(id + "min_output_speed", who + ": output speed at the RMS load vs the required output speed",
                    w_rms * kRpm, req.min_output_speed * kRpm, "rpm", Sense::at_least, 0.0);
     c.basis = "requirements.min_output_speed at each actuator output; speed on the envelope at the joint's RMS torque";
     c.equation = "ω = ((Vs - V0) - (R + r_d) τ_rms / (η N kφ)) / (kφ N) >= ω_req";
     c.inputs = {q_("τ_rms", rms_tau, "N*m"), q_("no-load speed", w_nl * kRpm, "rpm")};
+    load_of(c, g_rms, rms_tau);
     // Below the requirement even unloaded: every joint on this actuator fails for one reason.
     if (w_nl < req.min_output_speed)
       set_cause(c, "motor.no_load_speed", "no-load output speed " + fmt(w_nl * kRpm, 4) + " rpm is below the required " +

@@ -28,6 +28,7 @@
 #include "analysis/design/design.hpp"
 #include "analysis/dynamics/actuator.hpp"
 #include "analysis/dynamics/model.hpp"
+#include "analysis/dynamics/motion_demand.hpp"
 #include "analysis/dynamics/simulate.hpp"
 #include "analysis/dynamics/spec.hpp"
 #include "analysis/mass/bodies.hpp"
@@ -100,6 +101,8 @@ struct MotorVerdict {
   std::vector<int> counterpart;
   std::vector<double> mirror_sign;
   ZeroInputResult zero_input;
+  /// The motions' demands the checks used (VerdictOptions::motions), in the design's order.
+  std::vector<MotionDemand> motion_demands;
   std::vector<std::string> notes;         ///< assumptions and paper disagreements
 };
 
@@ -115,6 +118,14 @@ struct VerdictOptions {
   /// mirror-symmetric robot (said in the notes).
   bool both_stances = true;
   int record_every = 1;        ///< keep every k-th control tick in the recorded series
+  /// The design's motions on its own feet (motion_demand.hpp), or nullptr. When given and not
+  /// empty, the torque, speed, current and hold checks take their demands from these motions
+  /// (the robot as it stands), not from the clamped-shin trajectories, which then only give the
+  /// paper's figures (and the tracking checks, only when the stance foot is `clamped`).
+  const std::vector<MotionDemand>* motions = nullptr;
+  /// The stance foot on robot.base_body is bolted (`clamped`): the clamped-shin closed loop is
+  /// the robot's own, so its tracking checks stay verdicts beside the motions.
+  bool stance_clamped = false;
 };
 
 /// The verdict from a built model and actuators (for tests and the CLI). `requirements` are

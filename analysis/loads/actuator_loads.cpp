@@ -10,6 +10,8 @@ namespace blue::loads {
 
 std::size_t ActuatorLoads::governing() const {
   if (cases.empty()) throw ComputationError("actuator loads: no load case");
+  for (std::size_t i = 0; i < cases.size(); ++i)
+    if (cases[i].is_demand) return i;
   std::size_t g = 0;
   for (std::size_t i = 1; i < cases.size(); ++i)
     if (cases[i].input_torque > cases[g].input_torque) g = i;
@@ -42,18 +44,40 @@ ActuatorLoads actuator_loads_from(const dynamics::MotorVerdict& v) {
     return std::max(0.0, dynamics::envelope_torque(sa, input_speed / n_belt, +1)) / (n_belt * sa.belt_efficiency);
   };
 
-  // 2) The dynamics peak over every trajectory and joint, limited to the actuator.
+  // 2) The dynamics peak over every motion (or, without motions, every trajectory) and joint,
+  //    limited to the actuator.
   double peak = -1, peak_speed = 0;
   std::string where;
-  // (The mirrored runs, the other leg in stance, load the same actuator type.)
-  for (const auto* runs : {&v.runs, &v.mirrored_runs})
-    for (const auto& run : *runs)
-      for (std::size_t j = 0; j < run.joint.size() && j < v.joints.size(); ++j)
-        if (run.joint[j].peak_torque > peak) {
-          peak = run.joint[j].peak_torque;
-          peak_speed = run.joint[j].peak_speed;
-          where = "trajectory " + run.name + " (" + v.joints[j] + ")";
+  Check::GoverningLoad gl;
+  if (!v.motion_demands.empty()) {
+    for (const auto& md : v.motion_demands)
+      for (std::size_t j = 0; j < md.joint.size() && j < v.joints.size(); ++j)
+        if (md.joint[j].peak_torque > peak) {
+          peak = md.joint[j].peak_torque;
+          // The speed at the belt input: the joint's peak speed over the motion (conservative).
+          peak_speed = md.joint[j].peak_speed;
+          where = "motion " + md.motion + " (" + v.joints[j] + ")";
+          const auto ph = static_cast<std::size_t>(md.joint[j].peak_torque_at.phase);
+          gl.motion = md.motion;
+          gl.phase = md.joint[j].peak_torque_at.phase;
+          gl.time = md.joint[j].peak_torque_at.time;
+          gl.phase_contacts = ph < md.phase_contacts.size() ? md.phase_contacts[ph] : "";
+          gl.stance_model = ph < md.phase_stance.size() ? md.phase_stance[ph] : "";
+          gl.at_stop = md.joint[j].at_stop;
         }
+  } else {
+    // (The mirrored runs, the other leg in stance, load the same actuator type.)
+    for (const auto* runs : {&v.runs, &v.mirrored_runs})
+      for (const auto& run : *runs)
+        for (std::size_t j = 0; j < run.joint.size() && j < v.joints.size(); ++j)
+          if (run.joint[j].peak_torque > peak) {
+            peak = run.joint[j].peak_torque;
+            peak_speed = run.joint[j].peak_speed;
+            where = "trajectory " + run.name + " (" + v.joints[j] + ")";
+            gl.motion = run.name;
+            gl.stance_model = "clamped";
+          }
+  }
   if (peak >= 0) {
     out.demand_joint_torque = peak;
     out.demand_case = "dynamics peak, " + where;
@@ -71,6 +95,11 @@ ActuatorLoads actuator_loads_from(const dynamics::MotorVerdict& v) {
       out.notes.push_back(buf);
       c.name += ", limited to the actuator";
     }
+    c.is_demand = true;
+    gl.demand = peak;
+    gl.capacity = out.capability_joint_torque;
+    gl.capped = peak > out.capability_joint_torque;
+    out.governing_load = gl;
     out.cases.push_back(c);
   }
   LoadCase s;

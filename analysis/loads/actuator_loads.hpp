@@ -1,12 +1,15 @@
 #pragma once
 /// The load cases that flow from the dynamics into the transmission, shaft and printed-part
-/// checks. A component is checked on the largest torque the robot can actually put through
-/// it, never on a load it cannot see:
-///   - "dynamics peak, trajectory T (joint J)": the largest joint torque the reference
-///     trajectories demand, limited to what the actuator can deliver;
-///   - "motor torque at driver current limit": the stall (abuse) case, η N kφ min(I_lim, ...);
+/// checks. One rule for every component: it is checked on the largest joint torque the
+/// robot's motions demand (the design's motions on its own feet, by contact inverse dynamics;
+/// without them, the clamped-shin reference trajectories), capped at what the actuator can
+/// deliver (η N kφ min(I_lim, ...)): the demand governs below the cap, the capacity above it.
+/// A component never sees a load the robot cannot put through it, nor is it sized for a
+/// motion the robot does not make. The cases:
+///   - "dynamics peak, motion M (joint J)": the governing demand, capped;
+///   - "motor torque at driver current limit": the stall (abuse) case, listed for comparison;
 ///   - "design operating point": the design's stated input power and speeds (a speed/torque
-///     table), limited to what the motor delivers at each speed.
+///     table), limited to what the motor delivers at each speed, listed for comparison.
 /// Torques are given at the belt input (the gearbox output shaft), where the belt stages start;
 /// a joint torque τ_j is τ_j / (N_belt η_belt) there.
 #include <cmath>
@@ -14,6 +17,8 @@
 #include <optional>
 #include <string>
 #include <vector>
+
+#include "core/check_result.hpp"
 
 namespace blue::dynamics {
 struct MotorVerdict;
@@ -27,6 +32,9 @@ struct LoadCase {
   double input_torque = NAN;  ///< τ at the belt input (gearbox output) [N·m], >= 0
   double input_speed = 0.0;   ///< ω at the belt input [rad/s], >= 0
   double joint_torque = NAN;  ///< the same load at the joint [N·m]
+  /// The dynamics' demand (the design's motions, or the clamped trajectories without them),
+  /// capped at the actuator: the case that governs whenever there is one (the one rule).
+  bool is_demand = false;
 };
 
 /// What the transmission of one actuator type must carry.
@@ -41,11 +49,15 @@ struct ActuatorLoads {
   /// operating-torque requirement, which is judged once, on the governing demand.
   std::optional<double> demand_joint_torque;
   std::string demand_case;
+  /// The governing load as every check that carries it reports it (demand, capacity, which
+  /// governs, where the demand is reached); unset without a dynamics demand.
+  std::optional<Check::GoverningLoad> governing_load;
   /// Most the motor delivers at the belt input [N·m] when that shaft turns at ω [rad/s]
   /// (its torque-speed envelope at the supply voltage and current limit).
   std::function<double(double)> capability_at;
   std::vector<std::string> notes;       ///< clamps (a demand above what the actuator delivers)
-  /// Index of the largest case (cases must not be empty).
+  /// The governing case: the demand case when there is one (the demand capped at what the
+  /// actuator delivers), else the largest case (cases must not be empty).
   std::size_t governing() const;
 };
 

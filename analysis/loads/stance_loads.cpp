@@ -1,10 +1,12 @@
 // The stance shin's loads from the dynamics: see stance_loads.hpp.
 #include "analysis/loads/stance_loads.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <string>
 
 #include "analysis/dynamics/model.hpp"
+#include "analysis/dynamics/motion.hpp"
 #include "analysis/dynamics/motors.hpp"
 #include "core/input_error.hpp"
 
@@ -93,6 +95,69 @@ std::vector<HoleLoad> stance_hole_loads(const dynamics::Model& model, const std:
   std::vector<HoleLoad> out;
   for (int c = 0; c < 3; ++c) {
     if (c == 2 && !(best_value[c] > 1e-9)) continue;  // a planar gait: no lateral case
+    HoleLoad h = best[c];
+    h.name = prefix + kSuffix[c];
+    h.description = kWhat[c];
+    out.push_back(h);
+  }
+  return out;
+}
+
+std::vector<HoleLoad> stance_hole_loads_from_motions(const dynamics::Model& chain,
+                                                     const std::vector<dynamics::MotionResult>& motions, int foot,
+                                                     const Eigen::Vector3d& p_foot_0, int root_frame,
+                                                     const Eigen::Isometry3d& X_0D, const Eigen::Vector3d& hole_D,
+                                                     double joint_capacity, const std::string& prefix) {
+  const int n = chain.nq();
+  if (root_frame < 0 || root_frame > n) throw ComputationError("stance loads: root frame out of range");
+  const Eigen::Vector3d p_hole_0 = X_0D * hole_D;
+  const Eigen::Matrix3d R_D0 = X_0D.linear().transpose();
+  HoleLoad best[3];
+  double best_value[3] = {-1.0, -1.0, -1.0};
+  for (const dynamics::MotionResult& r : motions) {
+    // Chain joint i is the motion's coordinate col[i] (q index 7 + col[i]: free root).
+    std::vector<int> col(static_cast<std::size_t>(n), -1);
+    for (int i = 0; i < n; ++i)
+      for (std::size_t c = 0; c < r.joint_names.size(); ++c)
+        if (r.joint_names[c] == chain.joint_names[static_cast<std::size_t>(i)]) col[static_cast<std::size_t>(i)] = static_cast<int>(c);
+    if (std::find(col.begin(), col.end(), -1) != col.end())
+      throw ComputationError("stance loads: motion '" + r.name + "' lacks a joint of the chain");
+    for (const dynamics::MotionSample& s : r.samples) {
+      if (foot < 0 || static_cast<std::size_t>(foot) >= s.active.size() || !s.active[static_cast<std::size_t>(foot)]) continue;
+      // X_W0 = X_W_root * X_0root(q)^-1: the chain's frame {0} where the motion puts it.
+      Eigen::Isometry3d X_0root = Eigen::Isometry3d::Identity();
+      for (int k = 1; k <= root_frame; ++k)
+        X_0root = X_0root * dynamics::dh_transform(chain.link[static_cast<std::size_t>(k - 1)],
+                                                    s.q[7 + col[static_cast<std::size_t>(k - 1)]]);
+      const Eigen::Matrix3d R_0W = (s.X_W_root * X_0root.inverse()).linear().transpose();
+      const dynamics::FootWrench& fw = s.contact.feet[static_cast<std::size_t>(foot)];
+      const Eigen::Vector3d f0 = R_0W * fw.force_W;
+      const Eigen::Vector3d m0 = R_0W * fw.moment_W + (p_foot_0 - p_hole_0).cross(f0);
+      const double demand = std::abs(s.contact.tau[col[0]]);
+      const double scale = demand > joint_capacity && demand > 0 ? joint_capacity / demand : 1.0;
+      const Eigen::Vector3d f = scale * (R_D0 * f0), m = scale * (R_D0 * m0);
+      const double value[3] = {std::abs(m.z()), std::hypot(f.x(), f.y()), std::abs(f.z())};
+      for (int c = 0; c < 3; ++c) {
+        if (!(value[c] > best_value[c])) continue;
+        best_value[c] = value[c];
+        best[c].trajectory = r.name;
+        best[c].time = s.t;
+        best[c].phase = s.phase;
+        best[c].force = f;
+        best[c].moment = m;
+        best[c].knee_demand = demand;
+        best[c].knee_capacity = joint_capacity;
+        best[c].scale = scale;
+      }
+    }
+  }
+  static const char* kSuffix[3] = {"_peak_moment", "_peak_force", "_peak_lateral"};
+  static const char* kWhat[3] = {"largest in-plane moment |M_z| at the hole", "largest in-plane force |(F_x, F_y)|",
+                                 "largest lateral (through-thickness) force |F_z|"};
+  std::vector<HoleLoad> out;
+  if (best_value[0] < 0) return out;
+  for (int c = 0; c < 3; ++c) {
+    if (c == 2 && !(best_value[c] > 1e-9)) continue;
     HoleLoad h = best[c];
     h.name = prefix + kSuffix[c];
     h.description = kWhat[c];

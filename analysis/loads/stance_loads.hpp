@@ -27,6 +27,7 @@
 namespace blue::dynamics {
 struct Model;
 struct TrajectoryRun;
+struct MotionResult;
 }  // namespace blue::dynamics
 
 namespace blue::loads {
@@ -51,6 +52,11 @@ struct HoleLoad {
   Eigen::Vector3d force = Eigen::Vector3d::Zero();   ///< on the part, domain frame [N]
   Eigen::Vector3d moment = Eigen::Vector3d::Zero();  ///< about the hole centre, domain frame [N*m]
   std::string description;   ///< what was maximised, for notes and reports
+  // From the motions (stance_hole_loads_from_motions) only:
+  int phase = -1;            ///< the phase of `time` in the motion
+  double knee_demand = NAN;  ///< |τ| of the joint next to the base at that instant [N·m]
+  double knee_capacity = NAN;  ///< what that joint's actuator delivers [N·m]
+  double scale = 1.0;        ///< min(1, capacity / demand): the wrench as applied (capped)
 };
 
 /// The governing stance loads over every run, along its reference motion (sim.q_ref,
@@ -62,5 +68,23 @@ struct HoleLoad {
 std::vector<HoleLoad> stance_hole_loads(const dynamics::Model& model, const std::vector<dynamics::TrajectoryRun>& runs,
                                         const Eigen::Isometry3d& X_0D, const Eigen::Vector3d& hole_D,
                                         const std::string& prefix);
+
+/// The same three governing stance loads from the design's motions on the robot's own feet:
+/// at every sample where the foot on the chain's base body (frame {0}) is in contact, the
+/// ground's wrench on that foot (the contact solution: force, and moment for a flat or clamped
+/// foot) at its contact point `p_foot_0` (in frame {0}), moved through the rigid base body to
+/// the hole and expressed in the domain frame. The base body's own weight and inertia are
+/// neglected (as in the fixed-base loads above). The frame {0}'s pose in W at each sample comes
+/// from the motion's root pose and the chain's joint angles (the tree's root is the chain's
+/// frame {root_frame}). One rule with every other structural check: the wrench is capped at
+/// what the actuator delivers, scaled by min(1, capacity / demand) where the demand is |τ| of
+/// the chain's first joint (the one that loads the base body) at that instant and
+/// `joint_capacity` its actuator's torque at the driver's current limit. Names as above.
+/// Returns nothing when no sample has that foot in contact.
+std::vector<HoleLoad> stance_hole_loads_from_motions(const dynamics::Model& chain,
+                                                     const std::vector<dynamics::MotionResult>& motions, int foot,
+                                                     const Eigen::Vector3d& p_foot_0, int root_frame,
+                                                     const Eigen::Isometry3d& X_0D, const Eigen::Vector3d& hole_D,
+                                                     double joint_capacity, const std::string& prefix);
 
 }  // namespace blue::loads

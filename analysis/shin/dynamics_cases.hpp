@@ -3,6 +3,7 @@
 /// closed-loop runs (analysis/loads/stance_loads), as forces and moments at the shin's holes,
 /// in the shin's domain frame. The optimization runs before the dynamics (which needs the
 /// shin's mass), so these cases are checked, not optimized for.
+#include <map>
 #include <optional>
 #include <string>
 #include <vector>
@@ -10,6 +11,7 @@
 #include <Eigen/Geometry>
 
 #include "analysis/dynamics/model.hpp"
+#include "analysis/dynamics/motion.hpp"
 #include "analysis/dynamics/motors.hpp"
 #include "analysis/mass/bodies.hpp"
 #include "analysis/shin/shin_spec.hpp"
@@ -35,5 +37,23 @@ std::optional<DomainPose> stance_shin_pose(const mass::BodiesSpec& bodies);
 void fill_dynamics_cases(ShinSpec& spec, const dynamics::Model* model,
                          const std::vector<dynamics::TrajectoryRun>& runs, const mass::BodiesSpec* bodies,
                          std::vector<std::string>& sources, std::vector<std::string>& notes);
+
+/// The robot as it stands: where the foot on the stance shin's body touches, and the motions.
+struct StanceMotions {
+  const std::vector<dynamics::MotionResult>* motions = nullptr;  ///< solved on the design's feet
+  int foot = -1;                      ///< the foot on the chain's base body (contacts.feet index)
+  Eigen::Vector3d p_foot_0 = Eigen::Vector3d::Zero();  ///< its contact point in frame {0} [m]
+  int root_frame = 0;                 ///< the tree root's chain frame
+  double knee_capacity = NAN;         ///< the first joint's actuator torque at the current limit [N·m]
+};
+
+/// As above, from the motions on the robot's own feet (loads::stance_hole_loads_from_motions,
+/// capped at the actuator) when `stance` has motions with that foot in contact; else from the
+/// clamped runs. `governing` gets, per added case name, the load it rests on (demand, capacity,
+/// which governs, where).
+void fill_dynamics_cases(ShinSpec& spec, const dynamics::Model* model,
+                         const std::vector<dynamics::TrajectoryRun>& runs, const StanceMotions& stance,
+                         const mass::BodiesSpec* bodies, std::vector<std::string>& sources,
+                         std::vector<std::string>& notes, std::map<std::string, Check::GoverningLoad>& governing);
 
 }  // namespace blue::analysis

@@ -2,15 +2,21 @@
 // once per run, kept in Run::robot for every later stage), simulates the trajectories and
 // gives the motor verdict. After a bench fit with `apply: true` the verdict runs on the fitted
 // actuator values (applied to the typed spec), and on the design's, for the bench section.
+// With `contacts:` and `motions:`, the design's motions are solved on the robot's own feet
+// (floating base, contact inverse dynamics) and the verdict's demands come from them.
 //   reads  robot, motor, driver, control, trajectories, environment, requirements,
-//          transmission.stages (the belt reduction), the file's name (a custom motor's source
-//          names its line); the mass and bench stages' results
-//   writes Run::robot, Run::motors; the bench section's verdict comparison
+//          transmission.stages (the belt reduction), contacts, mirror, motions, bodies (the
+//          base body's inertial), the file's name (a custom motor's source names its line, a
+//          recorded motion its CSV); the mass and bench stages' results
+//   writes Run::robot, Run::motions, Run::motors; the bench section's verdict comparison
 #include <algorithm>
 
 #include <fmt/format.h>
 
+#include "analysis/dynamics/motion.hpp"
+#include "analysis/dynamics/motion_demand.hpp"
 #include "analysis/dynamics/motors.hpp"
+#include "analysis/dynamics/urdf.hpp"
 #include "analysis/identify/bench_tests.hpp"
 #include "check/stages/stage.hpp"
 #include "core/format.hpp"
@@ -35,6 +41,43 @@ std::optional<dynamics::DynamicsSpec> fitted_spec(const Context& ctx) {
   return s;
 }
 
+// The design's motions on its own feet (the robot as it stands): the floating-base tree of the
+// run's robot, each motion solved by contact inverse dynamics; empty without `contacts:` or
+// `motions:`.
+std::vector<dynamics::MotionResult> solve_design_motions(Context& ctx, const std::string& stage) {
+  const dynamics::DynamicsSpec& spec = *ctx.design.dynamics;
+  std::vector<dynamics::MotionResult> out;
+  if (!spec.contacts || spec.motions.empty()) return out;
+  const dynamics::RobotExtras extras =
+      dynamics::robot_extras(*ctx.run.robot, spec, ctx.run.mass ? &*ctx.run.mass : nullptr);
+  const dynamics::StandingRobot sr = dynamics::build_standing_robot(spec, ctx.run.robot->model, extras.base_inertial);
+  add_notes(ctx, stage, sr.notes);
+  for (const dynamics::MotionSpec& m : spec.motions) {
+    ctx.report(stage, "motion " + m.name);
+    out.push_back(dynamics::solve_motion(sr.tree, sr.contacts, m));
+  }
+  return out;
+}
+
+// Each motion's demand on the actuators of `robot` (the design's, or the bench-fitted ones).
+std::vector<dynamics::MotionDemand> demands_of(const Context& ctx, const dynamics::BuiltRobot& robot) {
+  std::vector<dynamics::MotionDemand> out;
+  if (!ctx.run.motions) return out;
+  for (std::size_t i = 0; i < ctx.run.motions->size(); ++i)
+    out.push_back(dynamics::motion_demand((*ctx.run.motions)[i], ctx.design.dynamics->motions[i], robot.model,
+                                          robot.actuators));
+  return out;
+}
+
+// True when the foot on the chain's fixed body (robot.base_body) is bolted: the clamped
+// closed loop is then the robot's own.
+bool stance_clamped(const dynamics::DynamicsSpec& spec) {
+  if (!spec.contacts) return true;
+  for (const dynamics::FootSpec& f : spec.contacts->feet)
+    if (f.body == spec.robot.base_body) return f.kind == dynamics::ContactKind::clamped;
+  return false;
+}
+
 void stage_dynamics(Context& ctx, StageRecord& rec) {
   if (!ctx.design.dynamics) return skip(rec, "the design has no robot/motor/control sections");
   const auto in = inertials(ctx);
@@ -42,12 +85,24 @@ void stage_dynamics(Context& ctx, StageRecord& rec) {
   std::string reduction_source;
   const double reduction = dynamics::design_belt_reduction(ctx.design, &reduction_source);
   ctx.run.robot = dynamics::build_robot(*ctx.design.dynamics, reduction, reduction_source, in ? &*in : nullptr);
+  if (std::vector<dynamics::MotionResult> motions = solve_design_motions(ctx, rec.key); !motions.empty())
+    ctx.run.motions = std::move(motions);
   const std::optional<dynamics::DynamicsSpec> fitted = fitted_spec(ctx);
   const dynamics::DynamicsSpec& spec = fitted ? *fitted : *ctx.design.dynamics;
-  dynamics::MotorVerdict v =
-      fitted ? dynamics::run_motor_verdict(dynamics::build_robot(spec, reduction, reduction_source, in ? &*in : nullptr),
-                                           spec, ctx.design.requirements, in.has_value())
-             : dynamics::run_motor_verdict(*ctx.run.robot, spec, ctx.design.requirements, in.has_value());
+  dynamics::VerdictOptions options;
+  options.stance_clamped = stance_clamped(spec);
+  std::vector<dynamics::MotionDemand> design_demands = demands_of(ctx, *ctx.run.robot);
+  dynamics::MotorVerdict v;
+  if (fitted) {
+    const dynamics::BuiltRobot fitted_robot = dynamics::build_robot(spec, reduction, reduction_source, in ? &*in : nullptr);
+    const std::vector<dynamics::MotionDemand> fitted_demands = demands_of(ctx, fitted_robot);
+    options.motions = &fitted_demands;
+    v = dynamics::run_motor_verdict(fitted_robot, spec, ctx.design.requirements, in.has_value(), options);
+  } else {
+    options.motions = &design_demands;
+    v = dynamics::run_motor_verdict(*ctx.run.robot, spec, ctx.design.requirements, in.has_value(), options);
+  }
+  options.motions = &design_demands;
   if (fitted) {
     identify::BenchTestsResult& b = *ctx.results().bench;
     std::string used;
@@ -56,7 +111,7 @@ void stage_dynamics(Context& ctx, StageRecord& rec) {
               " (design " + format_quantity(a.design, identify::parameter_unit(a.parameter)) + ", from " + a.from + ")";
     ctx.note(rec.key, "motor verdict on the bench-fitted values: " + used);
     const dynamics::MotorVerdict by_design =
-        dynamics::run_motor_verdict(*ctx.run.robot, *ctx.design.dynamics, ctx.design.requirements, in.has_value());
+        dynamics::run_motor_verdict(*ctx.run.robot, *ctx.design.dynamics, ctx.design.requirements, in.has_value(), options);
     for (const Check& c : v.checks) {
       const auto same = std::find_if(by_design.checks.begin(), by_design.checks.end(),
                                      [&](const Check& o) { return o.id == c.id; });
@@ -68,8 +123,9 @@ void stage_dynamics(Context& ctx, StageRecord& rec) {
   add_checks(ctx.results(), rec, v.checks);
   add_notes(ctx, rec.key, v.notes);
   add_notes(ctx, rec.key, v.zero_input.notes);
-  rec.detail = std::to_string(v.joints.size()) + " joints, " + std::to_string(v.runs.size()) +
-               " reference trajectories, inertias from " + v.inertia_source +
+  rec.detail = std::to_string(v.joints.size()) + " joints, " +
+               (ctx.run.motions ? std::to_string(ctx.run.motions->size()) + " motions on the design's feet, " : std::string()) +
+               std::to_string(v.runs.size()) + " reference trajectories, inertias from " + v.inertia_source +
                (fitted ? ", bench-fitted actuator values" : "");
   ctx.results().motors = std::move(v);
 }
@@ -79,10 +135,11 @@ void stage_dynamics(Context& ctx, StageRecord& rec) {
 const Stage kDynamicsStage{
     "dynamics", "Dynamics, simulations and motor verdict",
     /*reads=*/{"robot", "motor", "driver", "control", "trajectories", "environment", "requirements", "transmission.stages",
-                "file"},
+                "contacts", "mirror", "motions", "bodies", "file"},
     /*after=*/{"mass", "bench"}, stage_dynamics,
     /*writes=*/[](const Run& from, Run& to) {
       to.robot = from.robot;
+      to.motions = from.motions;
       to.motors = from.motors;
       // The bench section's comparison of the verdicts (the bench stage's own fields stay its).
       if (from.bench) {

@@ -4,7 +4,9 @@
 //   reads  shin, materials, bodies (where the shin sits in the stance leg); the topopt
 //          stage's densities and the dynamics stage's robot and runs
 //   writes Run::shin_stress
+#include <algorithm>
 #include <cmath>
+#include <map>
 
 #include "analysis/shin/dynamics_cases.hpp"
 #include "analysis/shin/shin_checks.hpp"
@@ -22,6 +24,7 @@ void stage_shin(Context& ctx, StageRecord& rec) {
   const topopt::SimpResult& t = *ctx.results().topopt;
   analysis::ShinSpec spec = *ctx.design.shin;
   std::vector<std::string> sources(spec.load_cases.size(), "design");
+  std::map<std::string, Check::GoverningLoad> governing;  // per `from: dynamics` case: its load
   {
     // Both stances: the mirrored runs load the fixed shin as the other leg's shin is loaded in
     // the original runs (its mirror image, for a mirror-symmetric robot).
@@ -31,8 +34,23 @@ void stage_shin(Context& ctx, StageRecord& rec) {
       runs.insert(runs.end(), ctx.run.motors->mirrored_runs.begin(), ctx.run.motors->mirrored_runs.end());
     }
     std::vector<std::string> notes;
-    analysis::fill_dynamics_cases(spec, ctx.run.robot ? &ctx.run.robot->model : nullptr, runs,
-                                  ctx.design.bodies ? &*ctx.design.bodies : nullptr, sources, notes);
+    // The robot as it stands: the motions on its own feet, when the design has them.
+    analysis::StanceMotions stance;
+    if (ctx.run.motions && ctx.run.robot && ctx.design.dynamics && ctx.design.dynamics->contacts) {
+      const dynamics::DynamicsSpec& ds = *ctx.design.dynamics;
+      const dynamics::Model& chain = ctx.run.robot->model;
+      for (std::size_t f = 0; f < ds.contacts->feet.size(); ++f)
+        if (ds.contacts->feet[f].body == ds.robot.base_body) {
+          stance.foot = static_cast<int>(f);
+          stance.p_foot_0 = ds.contacts->feet[f].position;
+        }
+      for (std::size_t b = 0; b < chain.body_names.size(); ++b)
+        if (chain.body_names[b] == ds.contacts->root_body) stance.root_frame = static_cast<int>(b) + 1;
+      stance.motions = &*ctx.run.motions;
+      stance.knee_capacity = dynamics::stall_joint_torque(ctx.run.robot->actuators.front());
+    }
+    analysis::fill_dynamics_cases(spec, ctx.run.robot ? &ctx.run.robot->model : nullptr, runs, stance,
+                                  ctx.design.bodies ? &*ctx.design.bodies : nullptr, sources, notes, governing);
     for (const std::string& n : notes) ctx.note(rec.key, n);
   }
   const bool three_d = t.grid.is3d();
@@ -85,9 +103,18 @@ void stage_shin(Context& ctx, StageRecord& rec) {
     s.model = sr.model;
     return s;
   };
-  add_checks(ctx.results(), rec,
-             analysis::check_shin_structure(spec, structure(sr.optimized, sr.optimized_volume),
-                                            structure(sr.solid, sr.solid_volume)));
+  std::vector<Check> checks = analysis::check_shin_structure(spec, structure(sr.optimized, sr.optimized_volume),
+                                                             structure(sr.solid, sr.solid_volume));
+  // A check governed by a `from: dynamics` case carries that case's load (one rule).
+  for (Check& c : checks)
+    for (const auto& [name, g] : governing)
+      if (std::find(c.notes.begin(), c.notes.end(), "governing load case '" + name + "'") != c.notes.end()) {
+        c.governing_load = g;
+        c.load_case = "motion " + g.motion + ", phase " + std::to_string(g.phase) + " (" + g.phase_contacts + "), t = " +
+                      format_number(g.time, 4) + " s";
+        if (g.capped) c.notes.push_back("the stance wrench is capped at what the knee actuator delivers");
+      }
+  add_checks(ctx.results(), rec, checks);
   rec.detail = std::to_string(sr.optimized.cases.size()) + " load cases, max von Mises " +
                format_quantity(sr.optimized.max_von_mises / 1e6, "MPa", 4) + " (" + sr.optimized.governing_case +
                "), solid " + format_quantity(sr.solid.max_von_mises / 1e6, "MPa", 4) + ", mass " +

@@ -20,6 +20,14 @@ void stage_transmission(Context& ctx, StageRecord& rec) {
     loads = loads::actuator_loads_from(*ctx.results().motors);
   else
     ctx.note(rec.key, "no dynamics result: belts, shafts and printed parts are checked on the design's operating point");
+  if (loads && loads->governing_load)
+    ctx.note(rec.key, "governing load (one rule for every motor and structural check): the demand is the largest joint "
+                      "torque the design's motions ask of an actuator (" +
+                      std::string(ctx.results().motions ? "contact inverse dynamics on the robot's own feet"
+                                                        : "the clamped-shin reference trajectories: the design states "
+                                                          "no contacts") +
+                      "), the capacity what that actuator delivers at its driver's current limit, and a component is "
+                      "checked on the smaller of the two (governing: demand or capacity)");
   belt::TransmissionResult t = belt::run_transmission_checks(ctx.design, loads ? &*loads : nullptr);
   if (!ctx.design.transmission->has_operating_table()) rec.title = "Belt stages, requirements, shafts and printed parts";
   add_checks(ctx.results(), rec, t.checks);

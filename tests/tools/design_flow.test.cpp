@@ -376,11 +376,15 @@ TEST_CASE("blue check: the shin is checked under the design's cases and the stan
   CHECK(cases[0]["name"] == "axial");
   CHECK(cases[0]["source"] == "design");
   int from_dynamics = 0;
+  const double weight = check_of(r, "mass.total_weight")["value"].get<double>();
   for (const auto& c : cases)
     if (c["source"].get<std::string>().rfind("dynamics:", 0) == 0) {
       ++from_dynamics;
-      // Standing and moving, the ground carries at least the robot's weight through the stance foot.
-      CHECK(c["force_N"].get<double>() > 0.5 * check_of(r, "mass.total_weight")["value"].get<double>());
+      // The ground's force on the stance foot in the design's motions: loaded in every case
+      // (double support shares the weight between the point feet, so a case may carry about half).
+      CHECK(c["force_N"].get<double>() > 0.4 * weight);
+      // The largest in-plane force is taken in single support: the whole weight on one point foot.
+      if (c["name"] == "stance_peak_force") CHECK(c["force_N"].get<double>() >= 0.99 * weight);
     }
   CHECK(from_dynamics >= 2);
   // The solid domain is heavier and stiffer than the optimized shin.
