@@ -3,6 +3,7 @@
 #include <Eigen/QR>
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <cctype>
 #include <fstream>
 #include <map>
@@ -416,6 +417,471 @@ std::string reason_key(const std::string& s) {
   return k;
 }
 
+// ---- one sample's loads --------------------------------------------------------------------
+
+// Contact inverse dynamics, CoM, joint stops and the running summary of each sample.
+class Recorder {
+ public:
+  Recorder(const TreeModel& tree, const ContactSet& contacts, const MotionOptions& opt, MotionResult& r)
+      : t_(tree), c_(contacts), opt_(opt), r_(r), d_(tree), Jc_(3, tree.nv()), stop_seen_(tree.nj(), false) {
+    const int nj = tree.nj(), nf = static_cast<int>(contacts.feet.size());
+    r.peak_tau = Eigen::VectorXd::Zero(nj);
+    r.peak_tau_time.assign(nj, 0.0);
+    r.max_foot_moment.assign(nf, 0.0);
+    r.max_foot_force.assign(nf, 0.0);
+  }
+
+  // The sample of a solved instant (base pose, twist and its rate in p); returns it.
+  const MotionSample& add(const Prescribed& p, double slip) {
+    const int nj = t_.nj(), nf = static_cast<int>(c_.feet.size());
+    MotionSample s;
+    s.t = p.t;
+    s.phase = p.phase;
+    s.active = p.active;
+    s.slip = slip;
+    s.X_W_root = p.X;
+    s.q = tree_configuration(t_, p.X, p.qj);
+    s.v.resize(t_.nv());
+    s.a.resize(t_.nv());
+    s.v << p.vb, p.vj;
+    s.a << p.ab, p.aj;
+    s.contact = contact_inverse_dynamics(t_, d_, c_, s.active, s.q, s.v, s.a, opt_.contact);
+    if (s.slip > opt_.slip_tolerance) {
+      s.contact.reasons.push_back(fmt::format("a foot in contact slides {:.4g} m from where it touched down", s.slip));
+      s.contact.feasible = false;
+    }
+    tree_velocity_kinematics(t_, d_, s.q, s.v);
+    s.com = tree_center_of_mass(t_, d_);
+    com_jacobian(t_, d_, Jc_);
+    s.com_acc = Jc_ * s.a + com_bias_acceleration(t_, d_);
+    // Joint stops.
+    for (int b = 1; b < t_.nb(); ++b) {
+      const int j = t_.dof[b];
+      if (j < 0) continue;
+      const JointLimit& l = t_.bodies[b].limit;
+      const double qj = p.qj[j];
+      const bool low = std::isfinite(l.lower) && qj < l.lower - 1e-9, high = std::isfinite(l.upper) && qj > l.upper + 1e-9;
+      if ((low || high) && !stop_seen_[j]) {
+        stop_seen_[j] = true;
+        r_.stops.push_back(JointStopHit{j, s.t, qj, low ? l.lower : l.upper});
+        s.contact.reasons.push_back(fmt::format("{} at {:.4g} deg passes its stop at {:.4g} deg", t_.joint_names[j],
+                                                qj * 180 / M_PI, (low ? l.lower : l.upper) * 180 / M_PI));
+        s.contact.feasible = false;
+      }
+    }
+    // Summary.
+    r_.max_residual = std::max(r_.max_residual, s.contact.residual);
+    for (int j = 0; j < nj; ++j)
+      if (std::abs(s.contact.tau[j]) > r_.peak_tau[j]) r_.peak_tau[j] = std::abs(s.contact.tau[j]), r_.peak_tau_time[j] = s.t;
+    for (int f = 0; f < nf; ++f)
+      if (s.active[f]) {
+        r_.max_foot_moment[f] = std::max(r_.max_foot_moment[f], s.contact.feet[f].moment_W.norm());
+        r_.max_foot_force[f] = std::max(r_.max_foot_force[f], s.contact.feet[f].force_W.norm());
+      }
+    if (!s.contact.feasible) r_.feasible = false;
+    for (const std::string& why : s.contact.reasons) reason(s.t, why);
+    r_.samples.push_back(std::move(s));
+    return r_.samples.back();
+  }
+
+  // A reason for infeasibility at time t (each kind reported once, with its first time).
+  void reason(double t, const std::string& why) {
+    r_.feasible = false;
+    const std::string key = reason_key(why);
+    if (seen_.count(key)) return;
+    seen_[key] = r_.reasons.size();
+    r_.reasons.push_back(fmt::format("t = {:.4g} s: {}", t, why));
+  }
+
+ private:
+  const TreeModel& t_;
+  const ContactSet& c_;
+  const MotionOptions& opt_;
+  MotionResult& r_;
+  TreeData d_;
+  Eigen::Matrix<double, 3, Eigen::Dynamic> Jc_;
+  std::map<std::string, std::size_t> seen_;
+  std::vector<bool> stop_seen_;
+};
+
+// ---- the dynamic base -----------------------------------------------------------------------
+
+bool has_dynamic_phase(const MotionSpec& spec) {
+  for (const PhaseSpec& p : spec.phases)
+    if (p.feet.empty() || p.dynamic_base) return true;
+  return false;
+}
+
+// The base's state: p_WB, quaternion of R_WB (w, x, y, z), twist [ω_B; v_B] (tree.hpp).
+struct BaseState {
+  Eigen::Vector3d p = Eigen::Vector3d::Zero();
+  Eigen::Vector4d quat{1, 0, 0, 0};
+  Vector6d vb = Vector6d::Zero();
+  Eigen::Isometry3d pose() const {
+    Eigen::Isometry3d X = Eigen::Isometry3d::Identity();
+    X.linear() = Eigen::Quaterniond(quat[0], quat[1], quat[2], quat[3]).normalized().toRotationMatrix();
+    X.translation() = p;
+    return X;
+  }
+  static BaseState from(const Eigen::Isometry3d& X, const Vector6d& vb) {
+    BaseState s;
+    const Eigen::Quaterniond q(X.linear());
+    s.p = X.translation();
+    s.quat << q.w(), q.x(), q.y(), q.z();
+    s.vb = vb;
+    return s;
+  }
+};
+
+// The base integrated forward with the joints on their stated motion (motion.hpp).
+class DynamicBase {
+ public:
+  DynamicBase(const TreeModel& tree, const ContactSet& contacts, const MotionSpec& spec)
+      : t_(tree), c_(contacts), spec_(spec), d_(tree), ground_(contacts.feet.size(), Eigen::Vector3d::Zero()),
+        q_(tree.nq()), v_(tree.nv()), a_(tree.nv()) {}
+
+  // The stated joint motion at t.
+  void joints(double t, Eigen::VectorXd& q, Eigen::VectorXd& v, Eigen::VectorXd& a) const {
+    if (spec_.source == MotionSource::stand) {
+      q = spec_.standing;
+      v = a = Eigen::VectorXd::Zero(t_.nj());
+    } else {
+      joint_motion(spec_, t, q, v, a);
+    }
+  }
+
+  // The feet of `active` keep where they are now as their ground points.
+  void hold_feet(double t, const BaseState& s, const std::vector<bool>& active) {
+    for (std::size_t f = 0; f < c_.feet.size(); ++f)
+      if (active[f]) ground_[f] = foot_point(t, s, static_cast<int>(f));
+  }
+
+  // The point of foot f in W at (t, s).
+  Eigen::Vector3d foot_point(double t, const BaseState& s, int f) {
+    set_state(t, s);
+    tree_forward_kinematics(t_, d_, q_);
+    return d_.X_WB[c_.feet[f].body] * c_.feet[f].X_BF.translation();
+  }
+
+  // Largest distance of an active foot from its ground point [m].
+  double slip(double t, const BaseState& s, const std::vector<bool>& active) {
+    double w = 0;
+    for (std::size_t f = 0; f < c_.feet.size(); ++f)
+      if (active[f]) w = std::max(w, (foot_point(t, s, static_cast<int>(f)) - ground_[f]).norm());
+    return w;
+  }
+
+  // Base acceleration [ω̇_B; v̇_B] from the six base rows (motion.hpp).
+  Vector6d acceleration(double t, const BaseState& s, const std::vector<bool>& active) {
+    set_state(t, s);
+    a_.head<6>().setZero();
+    const Vector6d rb = tree_rnea(t_, d_, q_, v_, a_).head<6>();  // M_bj a_j + h_b
+    tree_crba(t_, d_, q_);
+    const Matrix6d Mbb = d_.M.topLeftCorner<6, 6>();
+    bool any = false;
+    for (bool b : active) any = any || b;
+    if (!any) return Mbb.ldlt().solve(Vector6d(-rb));
+    tree_velocity_kinematics(t_, d_, q_, v_);
+    contact_jacobian(t_, d_, c_, active, J_, Jdv_);
+    const int nl = static_cast<int>(J_.rows());
+    Eigen::MatrixXd K = Eigen::MatrixXd::Zero(6 + nl, 6 + nl);
+    K.topLeftCorner<6, 6>() = Mbb;
+    K.topRightCorner(6, nl) = -J_.leftCols<6>().transpose();
+    K.bottomLeftCorner(nl, 6) = J_.leftCols<6>();
+    Eigen::VectorXd rhs(6 + nl);
+    rhs.head<6>() = -rb;
+    rhs.tail(nl) = -(J_.rightCols(t_.nj()) * a_.tail(t_.nj()) + Jdv_);
+    return K.completeOrthogonalDecomposition().solve(rhs).head<6>();
+  }
+
+  // One classical RK4 step of length h from (t, s).
+  BaseState step(double t, const BaseState& s, double h, const std::vector<bool>& active) {
+    auto f = [&](double tt, const BaseState& x, BaseState& dx) {
+      const Eigen::Isometry3d X = x.pose();
+      const Vector6d ab = acceleration(tt, x, active);
+      dx.p = X.linear() * x.vb.tail<3>();
+      const Eigen::Vector3d w = x.vb.head<3>();
+      const Eigen::Vector4d& q = x.quat;  // q̇ = ½ q ⊗ (0, ω_B)
+      dx.quat << -q[1] * w.x() - q[2] * w.y() - q[3] * w.z(), q[0] * w.x() + q[2] * w.z() - q[3] * w.y(),
+          q[0] * w.y() + q[3] * w.x() - q[1] * w.z(), q[0] * w.z() + q[1] * w.y() - q[2] * w.x();
+      dx.quat *= 0.5;
+      dx.vb = ab;
+    };
+    auto add = [](const BaseState& x, const BaseState& dx, double c) {
+      BaseState y;
+      y.p = x.p + c * dx.p;
+      y.quat = x.quat + c * dx.quat;
+      y.vb = x.vb + c * dx.vb;
+      return y;
+    };
+    BaseState k1, k2, k3, k4;
+    f(t, s, k1);
+    f(t + h / 2, add(s, k1, h / 2), k2);
+    f(t + h / 2, add(s, k2, h / 2), k3);
+    f(t + h, add(s, k3, h), k4);
+    BaseState out;
+    out.p = s.p + h / 6 * (k1.p + 2 * k2.p + 2 * k3.p + k4.p);
+    out.quat = (s.quat + h / 6 * (k1.quat + 2 * k2.quat + 2 * k3.quat + k4.quat)).normalized();
+    out.vb = s.vb + h / 6 * (k1.vb + 2 * k2.vb + 2 * k3.vb + k4.vb);
+    return out;
+  }
+
+  // The prescribed instant of (t, s): joints as stated, base as integrated.
+  Prescribed instant(double t, int phase, const std::vector<bool>& active, const BaseState& s) {
+    Prescribed p;
+    p.t = t;
+    p.phase = phase;
+    p.active = active;
+    joints(t, p.qj, p.vj, p.aj);
+    p.has_base = true;
+    p.X = s.pose();
+    p.vb = s.vb;
+    p.ab = acceleration(t, s, active);
+    return p;
+  }
+
+  // The base velocity after a touchdown with the joints held on their stated speeds:
+  // M_bb (v_b⁺ - v_b⁻) = J_bᵀ Λ, J_b v_b⁺ + J_j q̇_j = 0 (minimum norm Λ); Λ per foot into `impulse`.
+  Vector6d held_impact(double t, const BaseState& s, const std::vector<bool>& active,
+                       std::vector<Eigen::Vector3d>& impulse) {
+    set_state(t, s);
+    tree_crba(t_, d_, q_);
+    const Matrix6d Mbb = d_.M.topLeftCorner<6, 6>();
+    tree_velocity_kinematics(t_, d_, q_, v_);
+    contact_jacobian(t_, d_, c_, active, J_, Jdv_);
+    const int nl = static_cast<int>(J_.rows());
+    Eigen::MatrixXd K = Eigen::MatrixXd::Zero(6 + nl, 6 + nl);
+    K.topLeftCorner<6, 6>() = Mbb;
+    K.topRightCorner(6, nl) = -J_.leftCols<6>().transpose();
+    K.bottomLeftCorner(nl, 6) = J_.leftCols<6>();
+    Eigen::VectorXd rhs(6 + nl);
+    rhs.head<6>() = Mbb * s.vb;
+    rhs.tail(nl) = -J_.rightCols(t_.nj()) * v_.tail(t_.nj());
+    const Eigen::VectorXd x = K.completeOrthogonalDecomposition().solve(rhs);
+    impulse.assign(c_.feet.size(), Eigen::Vector3d::Zero());
+    int row = 0;
+    for (std::size_t f = 0; f < c_.feet.size(); ++f) {
+      if (!active[f]) continue;
+      impulse[f] = x.segment<3>(6 + row);
+      row += contact_rows(c_.feet[f].kind);
+    }
+    return x.head<6>();
+  }
+
+  // q and v of (t, s).
+  void set_state(double t, const BaseState& s) {
+    Eigen::VectorXd qj, vj, aj;
+    joints(t, qj, vj, aj);
+    q_ = tree_configuration(t_, s.pose(), qj);
+    v_ << s.vb, vj;
+    a_ << Vector6d::Zero(), aj;
+  }
+  const Eigen::VectorXd& q() const { return q_; }
+  const Eigen::VectorXd& v() const { return v_; }
+  TreeData& data() { return d_; }
+
+ private:
+  const TreeModel& t_;
+  const ContactSet& c_;
+  const MotionSpec& spec_;
+  TreeData d_;
+  std::vector<Eigen::Vector3d> ground_;
+  Eigen::VectorXd q_, v_, a_;
+  Eigen::MatrixXd J_;
+  Eigen::VectorXd Jdv_;
+};
+
+// A motion with dynamic phases, phase by phase (motion.hpp): quasi-static phases as before,
+// then from the first dynamic phase on the base integrated, flights ended by touchdowns.
+void solve_dynamic(const TreeModel& tree, const ContactSet& contacts, const MotionSpec& spec, const MotionOptions& opt,
+                   MotionResult& r, Recorder& rec) {
+  require(std::isfinite(opt.max_step) && opt.max_step > 0, "motion options.max_step", opt.max_step, "s", "must be > 0");
+  require(std::isfinite(opt.fall_tilt) && opt.fall_tilt > 0, "motion options.fall_tilt", opt.fall_tilt, "rad",
+          "must be > 0");
+  if (spec.phases.front().feet.empty())
+    throw InputError("motion " + spec.name + ": a motion cannot begin without contacts (flight): a flight enters with "
+                     "the state of the phase before it (or is recorded, source: csv)");
+  const int nf = static_cast<int>(contacts.feet.size());
+  const double h = spec.sample_period;
+  QuasiStaticBase qs(tree, contacts, opt);
+  DynamicBase dyn(tree, contacts, spec);
+  TreeData d(tree);
+  r.base_rule = fmt::format(
+      "quasi-static where the phase allows it (feet on their ground points, the centre of mass over the support); "
+      "from the first phase without contacts or with base: dynamic on, the base integrated forward (RK4, steps of at "
+      "most {:.3g} s) with the joints on their stated motion, a flight ended by the touchdown's rigid impact", opt.max_step);
+  // The reference vertical of the root (for the tilt) and the fall height.
+  const Eigen::Vector3d up_B = tree.X_W_root.linear().transpose() * Eigen::Vector3d::UnitZ();
+  double fall_height = opt.fall_com_height;
+  bool dynamic = false;
+  BaseState st;
+  std::vector<bool> prev_active;
+  double start = 0;
+  long grid = 0;  // next output sample: grid · h
+  auto flags = [&](const PhaseSpec& p) {
+    std::vector<bool> a(nf, false);
+    for (int f : p.feet) a[f] = true;
+    return a;
+  };
+  // A dynamic sample; false when the robot falls (the motion ends).
+  auto emit = [&](double t, int ph, const std::vector<bool>& active) {
+    const Prescribed p = dyn.instant(t, ph, active, st);
+    const MotionSample& s = rec.add(p, dyn.slip(t, st, active));
+    const double tilt = std::acos(std::clamp((p.X.linear() * up_B).z(), -1.0, 1.0));
+    if (s.com.z() < fall_height || tilt > opt.fall_tilt) {
+      rec.reason(t, fmt::format("the robot falls: its centre of mass at {:.4g} m (falling below {:.4g} m), its root "
+                                "tilted {:.4g} deg (falling beyond {:.4g} deg)",
+                                s.com.z(), fall_height, tilt * 180 / M_PI, opt.fall_tilt * 180 / M_PI));
+      r.fell = true;
+      return false;
+    }
+    return true;
+  };
+  for (std::size_t ph = 0; ph < r.phases.size(); ++ph) {
+    const PhaseSpec& P = r.phases[ph];
+    const std::vector<bool> active = flags(P);
+    const bool last = ph + 1 == r.phases.size();
+    double end = start + P.duration;
+    const int iph = static_cast<int>(ph);
+    // Output times of this phase: the grid in [start, end), and the end of the last phase.
+    auto next_time = [&](double& t) {
+      const double tg = grid * h;
+      if (tg < end - 1e-12) return t = tg, true;
+      if (last && grid * h < end + h - 1e-12) return t = end, true;
+      return false;
+    };
+    if (!dynamic && !P.feet.empty() && !P.dynamic_base) {
+      // Quasi-static phase.
+      double t;
+      while (next_time(t)) {
+        Prescribed p;
+        p.t = t;
+        p.phase = iph;
+        p.active = active;
+        dyn.joints(t, p.qj, p.vj, p.aj);
+        const double slip = qs.solve(p, spec.name);
+        rec.add(p, slip);
+        ++grid;
+      }
+      prev_active = active, start = end;
+      continue;
+    }
+    if (!dynamic) {
+      // Entering the dynamic base: the quasi-static state at the boundary (previous phase's feet).
+      Prescribed p;
+      p.t = start;
+      p.active = ph > 0 ? prev_active : active;
+      dyn.joints(start, p.qj, p.vj, p.aj);
+      qs.solve(p, spec.name);
+      st = BaseState::from(p.X, p.vb);
+      dynamic = true;
+      if (!std::isfinite(fall_height)) {
+        dyn.set_state(start, st);
+        tree_forward_kinematics(tree, d, dyn.q());
+        fall_height = opt.fall_com_fraction * tree_center_of_mass(tree, d).z();
+      }
+    }
+    dyn.hold_feet(start, st, active);
+    const bool flight = P.feet.empty();
+    // Feet heights at the start of the flight (a foot leaving the ground is at 0).
+    std::vector<double> height(nf, 0.0);
+    if (flight)
+      for (int f = 0; f < nf; ++f) height[f] = dyn.foot_point(start, st, f).z();
+    double t = start;
+    bool touched = false;
+    int touch_foot = -1;
+    double tout = end;
+    bool more = next_time(tout);
+    // A sample at the start when it is on the grid.
+    if (more && tout <= start + 1e-12) {
+      if (!emit(start, iph, active)) return;
+      ++grid;
+      more = next_time(tout);
+    }
+    const double target_end = end;
+    while (t < target_end - 1e-12) {
+      const double t_next = more ? std::min(tout, target_end) : target_end;
+      const int n = std::max(1, static_cast<int>(std::ceil((t_next - t) / opt.max_step - 1e-9)));
+      const double dt = (t_next - t) / n;
+      for (int k = 0; k < n && !touched; ++k) {
+        const BaseState s1 = dyn.step(t, st, dt, active);
+        if (flight) {
+          // Touchdown: a foot's height crosses 0 from above within the step.
+          for (int f = 0; f < nf && !touched; ++f) {
+            const double z1 = dyn.foot_point(t + dt, s1, f).z();
+            if (height[f] > 0 && z1 <= 0) {
+              double lo = 0, hi = dt;  // bisection on the step length
+              for (int it = 0; it < 200 && hi - lo > 1e-12; ++it) {
+                const double mid = 0.5 * (lo + hi);
+                (dyn.foot_point(t + mid, dyn.step(t, st, mid, active), f).z() > 0 ? lo : hi) = mid;
+              }
+              st = dyn.step(t, st, hi, active);
+              t += hi;
+              touched = true;
+              touch_foot = f;
+            } else if (height[f] <= 0 && z1 < -opt.slip_tolerance) {
+              rec.reason(t, fmt::format("{} does not lift off at the start of the flight: it would accelerate into the "
+                                        "ground ({:.4g} m below it after {:.3g} s)",
+                                        contacts.feet[f].name, -z1, dt));
+              emit(t, iph, active);
+              return;
+            }
+          }
+          if (touched) break;
+          for (int f = 0; f < nf; ++f) height[f] = std::max(height[f], dyn.foot_point(t + dt, s1, f).z());
+        }
+        st = s1;
+        t += dt;
+      }
+      if (touched) break;
+      t = t_next;
+      if (more && std::abs(tout - t) <= 1e-12) {
+        if (!emit(t, iph, active)) return;
+        ++grid;
+        more = next_time(tout);
+      }
+    }
+    if (flight && !touched) {
+      if (last) return;
+      rec.reason(end, fmt::format("no touchdown: the flight lasts its whole {:.4g} s and the next phase's feet are "
+                                  "still off the ground", P.duration));
+      return;
+    }
+    if (touched) {
+      // The instant before, the impact, and the next phase from the touchdown.
+      if (!emit(t, iph, active)) return;
+      r.phases[ph].duration = t - start;
+      end = t;
+      if (last) return;
+      const std::vector<bool> next = flags(r.phases[ph + 1]);
+      if (!next[touch_foot]) {
+        rec.reason(t, fmt::format("{} touches down, and the next phase ({}) does not have it in contact",
+                                  contacts.feet[touch_foot].name, r.phases[ph + 1].contacts));
+        return;
+      }
+      for (int f = 0; f < nf; ++f)
+        if (next[f] && f != touch_foot && dyn.foot_point(t, st, f).z() > opt.slip_tolerance) {
+          rec.reason(t, fmt::format("{} touches down while {} of the next phase is {:.4g} m above the ground",
+                                    contacts.feet[touch_foot].name, contacts.feet[f].name, dyn.foot_point(t, st, f).z()));
+          return;
+        }
+      Touchdown td;
+      td.t = t;
+      td.phase = iph + 1;
+      td.active = next;
+      dyn.set_state(t, st);
+      td.impact = impact_map(tree, d, contacts, next, dyn.q(), dyn.v(), opt.impact);
+      for (const std::string& why : td.impact.reasons) rec.reason(t, "touchdown: " + why);
+      st.vb = dyn.held_impact(t, st, next, td.held_impulse_W);
+      r.touchdowns.push_back(td);
+      // The sample after the impact opens the next phase.
+      dyn.hold_feet(t, st, next);
+      if (!emit(t, iph + 1, next)) return;
+    }
+    prev_active = active, start = end;
+  }
+}
+
 }  // namespace
 
 MotionResult solve_motion(const TreeModel& tree, const ContactSet& contacts, const MotionSpec& spec,
@@ -471,70 +937,17 @@ MotionResult solve_motion(const TreeModel& tree, const ContactSet& contacts, con
                   "and the centre of mass is vertically over the support (one point foot: over it; two: over the line "
                   "between them), heading held; its velocity and acceleration from the same equations differentiated";
   }
-  // Per sample: base (quasi-static), contact inverse dynamics, stops.
+  // Per sample: base (quasi-static or integrated), contact inverse dynamics, stops.
+  Recorder rec(tree, contacts, opt, r);
+  if (spec.source != MotionSource::csv && has_dynamic_phase(spec)) {
+    solve_dynamic(tree, contacts, spec, opt, r, rec);
+    return r;
+  }
   std::optional<QuasiStaticBase> qs;
   if (spec.source != MotionSource::csv) qs.emplace(tree, contacts, opt);
-  TreeData d(tree);
-  Eigen::Matrix<double, 3, Eigen::Dynamic> Jc(3, tree.nv());
-  r.peak_tau = Eigen::VectorXd::Zero(nj);
-  r.peak_tau_time.assign(nj, 0.0);
-  r.max_foot_moment.assign(nf, 0.0);
-  r.max_foot_force.assign(nf, 0.0);
-  std::map<std::string, std::size_t> seen;
-  std::vector<bool> stop_seen(nj, false);
   for (Prescribed& p : prescribed) {
-    MotionSample s;
-    s.t = p.t;
-    s.phase = p.phase;
-    s.active = p.active;
-    if (qs) s.slip = qs->solve(p, spec.name);
-    s.X_W_root = p.X;
-    s.q = tree_configuration(tree, p.X, p.qj);
-    s.v.resize(tree.nv());
-    s.a.resize(tree.nv());
-    s.v << p.vb, p.vj;
-    s.a << p.ab, p.aj;
-    s.contact = contact_inverse_dynamics(tree, d, contacts, s.active, s.q, s.v, s.a, opt.contact);
-    if (s.slip > opt.slip_tolerance) {
-      s.contact.reasons.push_back(fmt::format("a foot in contact slides {:.4g} m from where it touched down", s.slip));
-      s.contact.feasible = false;
-    }
-    tree_velocity_kinematics(tree, d, s.q, s.v);
-    s.com = tree_center_of_mass(tree, d);
-    com_jacobian(tree, d, Jc);
-    s.com_acc = Jc * s.a + com_bias_acceleration(tree, d);
-    // Joint stops.
-    for (int b = 1; b < tree.nb(); ++b) {
-      const int j = tree.dof[b];
-      if (j < 0) continue;
-      const JointLimit& l = tree.bodies[b].limit;
-      const double qj = p.qj[j];
-      const bool low = std::isfinite(l.lower) && qj < l.lower - 1e-9, high = std::isfinite(l.upper) && qj > l.upper + 1e-9;
-      if ((low || high) && !stop_seen[j]) {
-        stop_seen[j] = true;
-        r.stops.push_back(JointStopHit{j, s.t, qj, low ? l.lower : l.upper});
-        s.contact.reasons.push_back(fmt::format("{} at {:.4g} deg passes its stop at {:.4g} deg", tree.joint_names[j],
-                                                qj * 180 / M_PI, (low ? l.lower : l.upper) * 180 / M_PI));
-        s.contact.feasible = false;
-      }
-    }
-    // Summary.
-    r.max_residual = std::max(r.max_residual, s.contact.residual);
-    for (int j = 0; j < nj; ++j)
-      if (std::abs(s.contact.tau[j]) > r.peak_tau[j]) r.peak_tau[j] = std::abs(s.contact.tau[j]), r.peak_tau_time[j] = s.t;
-    for (int f = 0; f < nf; ++f)
-      if (s.active[f]) {
-        r.max_foot_moment[f] = std::max(r.max_foot_moment[f], s.contact.feet[f].moment_W.norm());
-        r.max_foot_force[f] = std::max(r.max_foot_force[f], s.contact.feet[f].force_W.norm());
-      }
-    if (!s.contact.feasible) r.feasible = false;
-    for (const std::string& why : s.contact.reasons) {
-      const std::string key = reason_key(why);
-      if (seen.count(key)) continue;
-      seen[key] = r.reasons.size();
-      r.reasons.push_back(fmt::format("t = {:.4g} s: {}", s.t, why));
-    }
-    r.samples.push_back(std::move(s));
+    const double slip = qs ? qs->solve(p, spec.name) : 0.0;
+    rec.add(p, slip);
   }
   return r;
 }

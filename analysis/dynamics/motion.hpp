@@ -20,6 +20,40 @@
 ///   it did. Quasi-static: the CoM is placed over the support, not balanced against the
 ///   inertial forces; a motion fast enough to need a point-foot moment shows that moment as
 ///   its residual, and is infeasible. A phase without contacts cannot be quasi-static.
+/// - Dynamic base (stand and joints sources): a phase without contacts (flight), a phase stated
+///   `base: dynamic`, and every phase after either of them (a quasi-static base would jump from
+///   the integrated state). The joints follow their stated motion (q_j, q̇_j, q̈_j exactly); the
+///   unactuated base is integrated forward, entering with the state of the phase before (the
+///   quasi-static solution at the boundary; a first phase `base: dynamic` enters with the
+///   quasi-static state at t = 0; a motion cannot begin in flight). Its acceleration a_b comes
+///   from the six base rows of M a + h = Sᵀ τ + Jᵀ λ:
+///   * flight: M_bb a_b = -(M_bj a_j + h_b), λ = 0: the torques only accelerate the limbs, and
+///     the CoM falls with g while the angular momentum about it is kept;
+///   * with contacts: the same rows with the feet's λ, and the feet held on their ground points
+///     (J a + J̇ v = 0): [M_bb -J_bᵀ; J_b 0] [a_b; λ] = [-(M_bj a_j + h_b); -(J_j a_j + J̇ v)]
+///     (minimum norm where double support leaves λ open). The ground point of a foot is where it
+///     stands when the dynamic phase begins or where it touched down.
+///   Integration: classical RK4 on [p_WB, quaternion, ω_B, v_B] with the base acceleration
+///   above, in equal steps of at most MotionOptions::max_step inside each sample period (the
+///   quaternion renormalized after each step); the output samples stay on the sample_period
+///   grid, and the motion's loads are the contact inverse dynamics of each sample (as for the
+///   quasi-static base). An active foot that leaves its ground point shows as `slip`.
+///   Touchdown: a flight ends when a foot reaches the ground (its height crosses z = 0 from
+///   above, located by bisection on the step to 1e-12 s); the stated flight duration is the
+///   longest it may last, and the later phases start at the touchdown (their stated durations
+///   kept). There, two samples (before and after) and the rigid impact map (impact.hpp, with
+///   MotionOptions::impact) with the next phase's feet: its impulses are reported in
+///   MotionResult::touchdowns. The stated joint motion goes on through the impact, so the base
+///   leaves it with the velocity of the same map with the joints held on their stated speeds
+///   (the impulse that takes is reported too). Infeasible, with the reason, and the motion ends
+///   there: no touchdown within the flight's duration, a foot that touches down and is not one
+///   of the next phase's feet, another foot of the next phase off the ground at touchdown, a
+///   foot that does not lift off at the start of the flight (it would accelerate into the
+///   ground), and a fall.
+///   Falling: in a dynamic phase, a robot whose CoM drops below MotionOptions::fall_com_height
+///   (default: fall_com_fraction of its height when the dynamic base begins) or whose root tilts
+///   more than MotionOptions::fall_tilt from its reference attitude (the angle between W's z and
+///   the root's reference vertical as it is now) is reported as falling (infeasible).
 /// - `csv` (recorded): t_s, base_x_m, base_y_m, base_z_m, base_roll_rad, base_pitch_rad,
 ///   base_yaw_rad (the root body's frame in W, URDF rpy: R = Rz(yaw) Ry(pitch) Rx(roll)),
 ///   <joint>_rad per joint, <foot>_contact (0/1) per foot; uniform time steps; the rpy angles are
@@ -31,6 +65,7 @@
 #include <vector>
 
 #include "analysis/dynamics/contact.hpp"
+#include "analysis/dynamics/impact.hpp"
 #include "analysis/dynamics/spec.hpp"
 #include "analysis/dynamics/tree.hpp"
 
@@ -56,6 +91,23 @@ struct MotionOptions {
   int max_newton_iterations = 50;
   double position_tolerance = 1e-12;  ///< [m] of the quasi-static equations
   double slip_tolerance = 1e-9;       ///< [m] an active foot's distance from its ground point
+  // Dynamic base (see above).
+  double max_step = 1e-3;             ///< [s] > 0, longest RK4 step
+  double fall_com_height = NAN;       ///< [m] a CoM below this is a fall; NaN: fall_com_fraction of the entry height
+  double fall_com_fraction = 0.5;     ///< [-] in (0, 1)
+  double fall_tilt = M_PI / 4;        ///< [rad] > 0, a root tilted more than this is a fall
+  ImpactOptions impact;               ///< series springs of the touchdown impact map
+};
+
+/// A touchdown that ends a flight phase (dynamic base).
+struct Touchdown {
+  double t = NAN;                    ///< [s]
+  int phase = -1;                    ///< the phase that begins with it
+  std::vector<bool> active;          ///< (feet) in contact after it
+  ImpactResult impact;               ///< the rigid impact map (impact.hpp: actuators deliver no impulse)
+  /// (feet) force impulse on each foot [N·s] with the joints held on their stated speeds (the
+  /// velocity the motion goes on with).
+  std::vector<Eigen::Vector3d> held_impulse_W;
 };
 
 /// One instant.
@@ -97,6 +149,8 @@ struct MotionResult {
   std::vector<JointStopHit> stops;
   std::vector<std::string> reasons;  ///< distinct reasons for infeasibility, each with its first time
   std::string base_rule;             ///< how the base motion was obtained
+  std::vector<Touchdown> touchdowns; ///< dynamic base: the impacts that end flights
+  bool fell = false;                 ///< dynamic base: the robot fell (the motion ends there)
 };
 
 /// The motion `spec` on `tree` with its feet. Throws InputError for a spec that does not fit the

@@ -566,9 +566,10 @@ MirrorSpec parse_mirror(const DesignNode& m, const RobotSpec& robot) {
 
 // A phase's `contacts`: both, none, right, left, or a list of foot names.
 PhaseSpec parse_phase(const DesignNode& ph, const ContactsSpec* contacts) {
-  ph.expect_keys({"contacts", "duration"});
+  ph.expect_keys({"contacts", "duration", "base"});
   PhaseSpec p;
   p.duration = ph.quantity("duration", units::dim::time);
+  if (ph.has("base")) p.dynamic_base = ph.choice("base", {"quasi_static", "dynamic"}) == "dynamic";
   if (!contacts) ph.fail("contacts", "a phase names feet, so the design needs a contacts: section with its feet");
   const DesignNode c = ph.child("contacts");
   auto foot = [&](const std::string& name) {
@@ -624,11 +625,14 @@ std::vector<MotionSpec> parse_motions(const DesignNode& ms, const RobotSpec& rob
       for (const DesignNode& ph : m.child("phases").elements()) s.phases.push_back(parse_phase(ph, contacts));
     if (s.source != MotionSource::csv && s.phases.empty())
       m.fail("phases", "a " + src + " motion needs its phases (contacts and duration)");
-    if (s.source != MotionSource::csv)
+    if (s.source != MotionSource::csv && !s.phases.empty() && s.phases[0].feet.empty())
+      m.child("phases").at(0).fail("contacts", "a motion cannot begin without contacts (flight): a flight enters "
+                                               "with the state of the phase before it (a stance phase first), or "
+                                               "is recorded (source: csv)");
+    if (s.source == MotionSource::csv)
       for (std::size_t i = 0; i < s.phases.size(); ++i)
-        if (s.phases[i].feet.empty())
-          m.child("phases").at(i).fail("contacts", "a phase without contacts (flight) needs a recorded motion "
-                                                   "(source: csv): a quasi-static base cannot fly");
+        if (s.phases[i].dynamic_base)
+          m.child("phases").at(i).fail("base", "only for source: stand or joints (a recorded motion has its base)");
     if (s.source == MotionSource::joints) {
       const DesignNode js = m.child("joints");
       for (const auto& [name, node] : js.entries()) {

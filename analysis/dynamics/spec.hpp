@@ -155,7 +155,10 @@ struct MirrorSpec {
 struct PhaseSpec {
   std::string contacts;              ///< as written: "both", "right", "left", "none" or foot names
   std::vector<int> feet;             ///< indices into ContactsSpec::feet in contact
-  double duration = NAN;             ///< [s] > 0
+  double duration = NAN;             ///< [s] > 0; a flight: the longest it may last (it ends at touchdown)
+  /// `base: dynamic`: the base integrated forward with the joints on their stated motion (motion.hpp),
+  /// instead of placed quasi-statically. A phase without contacts is always dynamic.
+  bool dynamic_base = false;
 };
 
 /// Where a motion's joint angles (and base) come from.
