@@ -809,7 +809,7 @@ void solve_dynamic(const TreeModel& tree, const ContactSet& contacts, const Moti
           // Touchdown: a foot's height crosses 0 from above within the step.
           for (int f = 0; f < nf && !touched; ++f) {
             const double z1 = dyn.foot_point(t + dt, s1, f).z();
-            if (height[f] > 0 && z1 <= 0) {
+            if (height[f] > opt.slip_tolerance && z1 <= 0) {
               double lo = 0, hi = dt;  // bisection on the step length
               for (int it = 0; it < 200 && hi - lo > 1e-12; ++it) {
                 const double mid = 0.5 * (lo + hi);
@@ -819,7 +819,7 @@ void solve_dynamic(const TreeModel& tree, const ContactSet& contacts, const Moti
               t += hi;
               touched = true;
               touch_foot = f;
-            } else if (height[f] <= 0 && z1 < -opt.slip_tolerance) {
+            } else if (height[f] <= opt.slip_tolerance && z1 < -opt.slip_tolerance) {
               rec.reason(t, fmt::format("{} does not lift off at the start of the flight: it would accelerate into the "
                                         "ground ({:.4g} m below it after {:.3g} s)",
                                         contacts.feet[f].name, -z1, dt));

@@ -13,6 +13,7 @@ blue_add_test(NAME test_dynamics
     motion.test.cpp
     mirror.test.cpp
     impact.test.cpp
+    flight.test.cpp
     brushless.test.cpp
   LIBS blue::analysis)
 
