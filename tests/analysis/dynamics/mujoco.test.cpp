@@ -4,8 +4,11 @@
 // "BLUE_TEST_SKIPPED: ..." and CTest reports it as skipped (SKIP_REGULAR_EXPRESSION).
 #include <catch2/catch.hpp>
 
+#include <algorithm>
+#include <array>
 #include <cstdio>
 #include <filesystem>
+#include <fstream>
 #include <iostream>
 #include <random>
 
@@ -15,6 +18,7 @@
 #include "analysis/dynamics/dcg.hpp"
 #include "analysis/dynamics/chain_tree.hpp"
 #include "analysis/dynamics/mjcf.hpp"
+#include "analysis/dynamics/motion.hpp"
 #include "analysis/dynamics/tree_algorithms.hpp"
 #include "analysis/dynamics/motors.hpp"
 #include "analysis/dynamics/rnea.hpp"
@@ -384,5 +388,204 @@ TEST_CASE("tree: the free-base tree (rooted at the pelvis, and at the stance shi
     std::cout << "free-base tree rooted at body " << root << " vs MuJoCo " << mj_versionString()
               << ": max |M| difference " << worst_M << " kg*m^2, max |bias| difference " << worst_h << " N, N*m\n";
   }
+#endif
+}
+
+TEST_CASE("motion: a squat recorded from MuJoCo (the exported free-base MJCF on its own soft point-foot contacts, PD "
+          "joint control) gives back MuJoCo's joint torques and foot forces through solve_motion's CSV path",
+          "[analysis][dynamics][motion][csv][mujoco][tool]") {
+#ifndef BLUE_HAVE_MUJOCO
+  std::cout << "BLUE_TEST_SKIPPED: MuJoCo (libmujoco-dev) was not found when the build was configured\n";
+  return;
+#else
+  // The robot: BLUE's design, the floating-base tree of `blue dynamics motion` and the MJCF
+  // of `blue export --floating-base` (free joint at the pelvis C, a contact sphere at each point
+  // foot, centred on the foot point, and a ground plane).
+  const design::Design des = design::load_embedded_design();
+  const BlueExport e = blue_export();
+  const Model& model = e.robot.model;
+  const StandingRobot robot = build_standing_robot(*des.dynamics, model, e.extras.base_inertial);
+  const TreeModel& t = robot.tree;
+  const int nj = t.nj();
+  MjcfOptions opt;
+  opt.floating_base = true;
+  opt.foot_radius = 1e-4;   // [m] small: the sphere's contact point is r below blue's foot point (see the tolerance)
+  opt.timestep = 2e-4;      // [s]
+  Loaded mj;
+  load(mj, model, e.extras, "recorded", opt);
+  mj.m->opt.disableflags &= ~mjDSBL_CONSTRAINT;  // contacts on (load() switches them off)
+  // Stiff contacts: time constant 2 ms, critically damped (solref), impedance close to 1 from the
+  // first 0.1 mm of penetration (solimp); the time constant is 10 timesteps (MuJoCo's guideline: >= 2).
+  int geom_foot[2] = {mj_name2id(mj.m, mjOBJ_GEOM, (model.base_name + "_contact").c_str()),
+                      mj_name2id(mj.m, mjOBJ_GEOM, (model.tool_name + "_contact").c_str())};
+  REQUIRE(geom_foot[0] >= 0);
+  REQUIRE(geom_foot[1] >= 0);
+  for (int g = 0; g < mj.m->ngeom; ++g) {
+    mj.m->geom_solref[mjNREF * g] = 0.002, mj.m->geom_solref[mjNREF * g + 1] = 1.0;
+    const double imp[5] = {0.99, 0.999, 1e-4, 0.5, 2};
+    for (int k = 0; k < 5; ++k) mj.m->geom_solimp[mjNIMP * g + k] = imp[k];
+  }
+  // Feet of the tree in the MJCF: r_foot on the stance shin (geom 0), l_foot the tool point (geom 1).
+  REQUIRE(robot.contacts.feet.size() == 2);
+  REQUIRE(t.bodies[robot.contacts.feet[0].body].name == model.base_name);
+  // MuJoCo's dof / qpos address of each tree joint.
+  std::vector<int> dof(nj), qadr(nj);
+  for (int j = 0; j < nj; ++j) {
+    const int id = mj_name2id(mj.m, mjOBJ_JOINT, t.joint_names[j].c_str());
+    REQUIRE(id >= 0);
+    dof[j] = mj.m->jnt_dofadr[id], qadr[j] = mj.m->jnt_qposadr[id];
+  }
+  // Start: blue's quasi-static stand on both feet (the CoM over the line between them), at rest.
+  MotionSpec stand;
+  for (const auto& m : des.dynamics->motions)
+    if (m.name == "stand") stand = m;
+  REQUIRE(stand.name == "stand");
+  const MotionResult st = solve_motion(t, robot.contacts, stand);
+  const Eigen::Isometry3d X0 = st.samples.front().X_W_root;
+  const Eigen::VectorXd q_stand = des.dynamics->robot.standing;
+  mj_resetData(mj.m, mj.d);
+  {
+    const Eigen::Quaterniond quat(X0.linear());
+    for (int k = 0; k < 3; ++k) mj.d->qpos[k] = X0.translation()[k] + (k == 2 ? opt.foot_radius : 0.0);
+    mj.d->qpos[3] = quat.w(), mj.d->qpos[4] = quat.x(), mj.d->qpos[5] = quat.y(), mj.d->qpos[6] = quat.z();
+    for (int j = 0; j < nj; ++j) mj.d->qpos[qadr[j]] = q_stand[j];
+  }
+  mj_forward(mj.m, mj.d);
+  // Same robot, same frames: the sphere centres are blue's foot points lifted by r.
+  {
+    TreeData d(t);
+    tree_forward_kinematics(t, d, tree_configuration(t, X0, q_stand));
+    for (int f = 0; f < 2; ++f) {
+      const FootContact& fc = robot.contacts.feet[f];
+      const Eigen::Vector3d p = d.X_WB[fc.body] * fc.X_BF.translation() + Eigen::Vector3d(0, 0, opt.foot_radius);
+      CHECK((Eigen::Map<const Eigen::Vector3d>(mj.d->geom_xpos + 3 * geom_foot[f]) - p).norm() < 1e-12);
+    }
+  }
+  // The controller: joint PD to a slow squat, q_ref = standing + A (1 - cos(2π t / T)) / 2 on both
+  // knees and hip flexions (the signs of blue.yaml's squat), T = 1.5 s, A = 12 deg.
+  const double T = 1.0, A = 10 * M_PI / 180, kp = 30.0, kd = 1.0;  // [s], [rad], [N*m/rad], [N*m*s/rad]
+  const double sign[6] = {1, -1, 0, 0, 1, -1};  // r_knee, r_hip_flexion, r_hip_abd, l_hip_abd, l_hip_flexion, l_knee
+  REQUIRE(t.joint_names[0] == "r_knee");
+  REQUIRE(t.joint_names[5] == "l_knee");
+  const double duration = 1.0, h = mj.m->opt.timestep;
+  const int steps = static_cast<int>(std::lround(duration / h));
+  // Recorded per step: the CSV row (state before the step) and MuJoCo's forces of that state.
+  namespace fs = std::filesystem;
+  const fs::path csv = fs::temp_directory_path() / ("blue-mujoco-squat-" + std::to_string(::getpid()) + ".csv");
+  std::ofstream out(csv);
+  out << "t_s,base_x_m,base_y_m,base_z_m,base_roll_rad,base_pitch_rad,base_yaw_rad";
+  for (const auto& j : t.joint_names) out << ',' << j << "_rad";
+  for (const auto& f : robot.contacts.feet) out << ',' << f.name << "_contact";
+  out << '\n';
+  out.precision(17);
+  std::vector<Eigen::VectorXd> mj_tau;
+  std::vector<std::array<Eigen::Vector3d, 2>> mj_force;
+  for (int k = 0; k < steps; ++k) {
+    const double time = k * h;
+    for (int j = 0; j < nj; ++j) {
+      const double ref = q_stand[j] + sign[j] * A * 0.5 * (1 - std::cos(2 * M_PI * time / T));
+      const double tau = kp * (ref - mj.d->qpos[qadr[j]]) - kd * mj.d->qvel[dof[j]];
+      mj.d->ctrl[j] = tau / mj.m->actuator_gear[6 * j];
+      REQUIRE(mj.m->actuator_trnid[2 * j] == mj_name2id(mj.m, mjOBJ_JOINT, t.joint_names[j].c_str()));
+    }
+    // Row k: the state of step k (base frame, rpy as URDF: R = Rz Ry Rx; the ground at z = r).
+    const Eigen::Matrix3d R =
+        Eigen::Quaterniond(mj.d->qpos[3], mj.d->qpos[4], mj.d->qpos[5], mj.d->qpos[6]).normalized().toRotationMatrix();
+    out << time << ',' << mj.d->qpos[0] << ',' << mj.d->qpos[1] << ',' << mj.d->qpos[2] - opt.foot_radius << ','
+        << std::atan2(R(2, 1), R(2, 2)) << ',' << std::asin(-R(2, 0)) << ',' << std::atan2(R(1, 0), R(0, 0));
+    for (int j = 0; j < nj; ++j) out << ',' << mj.d->qpos[qadr[j]];
+    mj_step(mj.m, mj.d);  // forward at step k's state, then the semi-implicit Euler update
+    // Forces of step k's state: actuator + passive (damping) at each joint, contacts per foot in W.
+    Eigen::VectorXd tau(nj);
+    for (int j = 0; j < nj; ++j) tau[j] = mj.d->qfrc_actuator[dof[j]] + mj.d->qfrc_passive[dof[j]];
+    std::array<Eigen::Vector3d, 2> f{Eigen::Vector3d::Zero(), Eigen::Vector3d::Zero()};
+    for (int c = 0; c < mj.d->ncon; ++c) {
+      const mjContact& con = mj.d->contact[c];
+      mjtNum f6[6];
+      mj_contactForce(mj.m, mj.d, c, f6);
+      const Eigen::Matrix3d frame = Eigen::Map<const Eigen::Matrix<double, 3, 3, Eigen::RowMajor>>(con.frame);
+      const Eigen::Vector3d f_W = frame.transpose() * Eigen::Vector3d(f6[0], f6[1], f6[2]);  // on geom2, along the normal 1 -> 2
+      for (int i = 0; i < 2; ++i) {
+        if (con.geom2 == geom_foot[i]) f[i] += f_W;
+        if (con.geom1 == geom_foot[i]) f[i] -= f_W;
+      }
+    }
+    for (int i = 0; i < 2; ++i) out << ',' << (f[i].z() > 0 ? 1 : 0);
+    out << '\n';
+    mj_tau.push_back(tau);
+    mj_force.push_back(f);
+  }
+  out.close();
+  // blue's contact inverse dynamics of the record.
+  MotionSpec rec;
+  rec.name = "mujoco_squat";
+  rec.source = MotionSource::csv;
+  rec.csv_path = csv.string();
+  rec.filter_half_window = 2;
+  const MotionResult r = solve_motion(t, robot.contacts, rec);
+  fs::remove(csv);
+  REQUIRE(static_cast<int>(r.samples.size()) == steps);
+  for (const auto& why : r.reasons) std::cout << "  " << why << '\n';
+  // Compare after the first 0.1 s (the feet settling into the soft ground) and away from the end.
+  TreeData d(t);
+  Eigen::Matrix<double, 6, Eigen::Dynamic> J0(6, t.nv()), J1(6, t.nv());
+  double max_tau = 0, sum_tau = 0, max_f = 0, sum_f = 0, max_internal = 0, max_pitch = 0, max_fz = 0;
+  long n_tau = 0, n_f = 0;
+  for (int k = static_cast<int>(0.1 / h); k + 3 < steps; ++k) {
+    const MotionSample& s = r.samples[k];
+    REQUIRE(s.active[0]);
+    REQUIRE(s.active[1]);
+    // The internal force along the line between the two point feet is not fixed by the motion:
+    // blue takes the minimum norm, MuJoCo's soft contacts what their compliance gives. blue's
+    // forces and torques are moved to MuJoCo's internal force before comparing.
+    tree_forward_kinematics(t, d, s.q);
+    const FootContact &a = robot.contacts.feet[0], &b = robot.contacts.feet[1];
+    const Eigen::Vector3d pa = d.X_WB[a.body] * a.X_BF.translation(), pb = d.X_WB[b.body] * b.X_BF.translation();
+    const Eigen::Vector3d u = (pb - pa).normalized();
+    const double internal = (mj_force[k][0] - s.contact.feet[0].force_W).dot(u);
+    const Eigen::Vector3d fa = s.contact.feet[0].force_W + internal * u, fb = s.contact.feet[1].force_W - internal * u;
+    point_jacobian(t, d, a.body, a.X_BF.translation(), J0);
+    point_jacobian(t, d, b.body, b.X_BF.translation(), J1);
+    const Eigen::VectorXd tau = s.contact.tau - (J0.topRows<3>().rightCols(nj).transpose() * (internal * u) -
+                                                 J1.topRows<3>().rightCols(nj).transpose() * (internal * u));
+    for (int j = 0; j < nj; ++j) {
+      const double e = std::abs(tau[j] - mj_tau[k][j]);
+      max_tau = std::max(max_tau, e), sum_tau += e * e, ++n_tau;
+    }
+    for (int i = 0; i < 2; ++i) {
+      const double e = ((i == 0 ? fa : fb) - mj_force[k][i]).norm();
+      max_f = std::max(max_f, e), sum_f += e * e, ++n_f;
+      max_fz = std::max(max_fz, mj_force[k][i].z());
+    }
+    max_internal = std::max(max_internal, std::abs(internal));
+    const Eigen::Matrix3d Rrel = s.X_W_root.linear() * X0.linear().transpose();
+    max_pitch = std::max(max_pitch, std::acos(std::clamp(Rrel(2, 2), -1.0, 1.0)));
+  }
+  double max_tau_mj = 0;
+  for (const auto& x : mj_tau) max_tau_mj = std::max(max_tau_mj, x.cwiseAbs().maxCoeff());
+  std::cout << "MuJoCo " << mj_versionString() << " squat recorded at " << h << " s: joint torque error max "
+            << max_tau << " RMS " << std::sqrt(sum_tau / n_tau) << " N*m (largest |tau| " << max_tau_mj
+            << "), foot force error max " << max_f << " RMS " << std::sqrt(sum_f / n_f) << " N (largest f_z " << max_fz
+            << "), internal force " << max_internal << " N, root tilt " << max_pitch * 180 / M_PI << " deg\n";
+  // The tolerance. Measured with MuJoCo 2.2.2 (r = 0.1 mm): torque error max 1.7e-4 N*m, RMS 4.0e-5
+  // N*m (of a 0.66 N*m peak); force error max 6.0e-5 N, RMS 2.7e-5 N (of 13.2 N). Where it comes from:
+  // - the sphere: MuJoCo's contact acts r below blue's point foot (the sphere centre), so its
+  //   tangential force f_t (up to 0.8 N here, growing as the robot tips) has a moment r f_t about
+  //   blue's foot: the largest term, proportional to r (measured: r = 1 mm gives 1.3e-3 N*m and
+  //   5.5e-4 N, r = 0.01 mm 5e-5 N*m and 2e-5 N);
+  // - what is left at r -> 0: MuJoCo's soft contacts (a regularized, slightly compliant
+  //   constraint: the feet sink and creep a little, so blue's "foot at rest" is not exactly
+  //   MuJoCo's), the Savitzky-Golay quadratic over 5 samples (1 ms) that smooths q̈ where the
+  //   contact force changes fastest, and the timestep: the record's central differences stand
+  //   h/2 off MuJoCo's semi-implicit Euler velocity (a q̇ error of h q̈ / 2 in the Coriolis terms).
+  // The bounds below are about 5x the measured maxima: 0.15 % of the peak torque, 4e-5 of the weight.
+  CHECK(max_tau <= 1e-3);
+  CHECK(std::sqrt(sum_tau / n_tau) <= 2e-4);
+  CHECK(max_f <= 5e-4);
+  CHECK(std::sqrt(sum_f / n_f) <= 2e-4);
+  // The motion means something: the robot squats 10 deg at knees and hips and tips, on both feet, but stays up.
+  CHECK(max_tau_mj > 0.3);
+  CHECK(max_pitch < 10 * M_PI / 180);
+  CHECK(max_fz > 10);
 #endif
 }
