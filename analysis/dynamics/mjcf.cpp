@@ -58,6 +58,19 @@ std::string inertial(const Inertial& b) {
   return "<inertial " + pose(X) + " mass=\"" + num(b.mass) + "\" diaginertia=\"" + vec(eig.eigenvalues()) + "\"/>";
 }
 
+// ` solref="…" solimp="…"` of a contact geom, or nothing for MuJoCo's defaults.
+std::string contact_softness(const MjcfOptions& o) {
+  std::string a;
+  if (std::isfinite(o.contact_time_constant))
+    a += " solref=\"" + num(o.contact_time_constant) + " " + num(o.contact_damping_ratio) + "\"";
+  if (std::isfinite(o.contact_solimp[0])) {
+    a += " solimp=\"";
+    for (int k = 0; k < 5; ++k) a += (k ? " " : "") + num(o.contact_solimp[k]);
+    a += "\"";
+  }
+  return a;
+}
+
 // The bodies of the chain as one tree: body 0 is the base (frame {0}), body k (1..n) is moved by
 // joint k (0-based joint k-1) and carries frame {k}. Each body is written inside its parent;
 // the writer walks away from the root in both directions.
@@ -104,7 +117,8 @@ class TreeWriter {
  private:
   void foot(const std::string& geom, const Eigen::Vector3d& p, const std::string& indent) {
     o_ << indent << "<geom name=\"" << xml_escape(geom) << "\" type=\"sphere\" size=\"" << num(opt_.foot_radius)
-       << "\" pos=\"" << vec(p) << "\" friction=\"" << num(opt_.foot_friction) << " 0.005 0.0001\"/>\n";
+       << "\" pos=\"" << vec(p) << "\" friction=\"" << num(opt_.foot_friction) << " 0.005 0.0001\""
+       << contact_softness(opt_) << "/>\n";
   }
   const Model& m_;
   const RobotExtras& e_;
@@ -128,6 +142,20 @@ std::string to_mjcf(const Model& model, const std::string& robot_name, const Rob
             "m", "must be > 0");
     require(std::isfinite(options.foot_friction) && options.foot_friction > 0, "mjcf.foot_friction",
             options.foot_friction, "", "must be > 0");
+    if (std::isfinite(options.contact_time_constant)) {
+      require(options.contact_time_constant >= 2 * options.timestep, "mjcf.contact_time_constant",
+              options.contact_time_constant, "s", "must be >= 2 timesteps (MuJoCo's rule for a stable contact)");
+      require(std::isfinite(options.contact_damping_ratio) && options.contact_damping_ratio > 0,
+              "mjcf.contact_damping_ratio", options.contact_damping_ratio, "", "must be > 0");
+    }
+    if (std::isfinite(options.contact_solimp[0])) {
+      const auto& i = options.contact_solimp;
+      require(i[0] > 0 && i[0] < 1 && i[1] > 0 && i[1] < 1, "mjcf.contact_solimp[0..1]", i[0], "",
+              "d0 and dwidth must be in (0, 1)");
+      for (int k = 2; k < 5; ++k)
+        require(std::isfinite(i[k]) && i[k] > 0, "mjcf.contact_solimp[" + std::to_string(k) + "]", i[k], "",
+                "must be > 0");
+    }
     if (!extras.base_inertial)
       throw InputError("--floating-base: the stance body " + model.base_name +
                        " moves and needs its mass properties (a design with a bodies: section, without "
@@ -152,7 +180,8 @@ std::string to_mjcf(const Model& model, const std::string& robot_name, const Rob
     << "  <compiler angle=\"radian\" inertiafromgeom=\"false\"/>\n"
     << "  <option timestep=\"" << num(options.timestep) << "\" gravity=\"" << vec(model.gravity_W) << "\"/>\n"
     << "  <worldbody>\n";
-  if (options.floating_base) o << "    <geom name=\"ground\" type=\"plane\" size=\"0 0 1\"/>\n";
+  if (options.floating_base)
+    o << "    <geom name=\"ground\" type=\"plane\" size=\"0 0 1\"" << contact_softness(options) << "/>\n";
   // The root body (fixed at frame {0}, or free at its q = 0 pose), then the chain on each side.
   Eigen::Isometry3d X_Wroot = model.X_W0;
   for (int k = 1; k <= root; ++k) X_Wroot = X_Wroot * dh_transform(model.link[k - 1], 0.0);

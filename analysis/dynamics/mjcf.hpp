@@ -25,6 +25,7 @@
 /// controller of analysis/dynamics/simulate computes torques (computed torque + PD), and a
 /// position servo would hide the motor's torque limit behind a gain. The torque-speed envelope
 /// (back-EMF) is not modelled by a `<motor>`: a simulator user limits ctrl by the envelope.
+#include <array>
 #include <string>
 
 #include "analysis/dynamics/model.hpp"
@@ -45,6 +46,14 @@ struct MjcfOptions {
   double foot_radius = 0.01;    ///< [m], > 0: contact spheres at the feet (floating base)
   double foot_friction = 1.0;   ///< sliding friction coefficient [-], > 0 (floating base; assumed)
   int root_body = -1;           ///< floating base: body with the free joint (0..n); -1: floating_root
+  /// Floating base: the softness of the foot-ground contacts, written on the foot spheres and the
+  /// ground plane (so MuJoCo's mixing of the two geoms' values changes nothing): `solref` =
+  /// (time constant [s], damping ratio [-]) and `solimp` = (d0, dwidth [-], width [m], midpoint,
+  /// power [-]). A stiff contact needs a time constant of at least 2 timesteps (MuJoCo's rule).
+  /// NaN (the default): not written, MuJoCo's defaults (0.02 s, 1; 0.9 0.95 0.001 0.5 2).
+  double contact_time_constant = NAN;   ///< [s], > 0 when given
+  double contact_damping_ratio = 1.0;   ///< [-], > 0
+  std::array<double, 5> contact_solimp{NAN, NAN, NAN, NAN, NAN};  ///< NaN: not written
 };
 
 /// Index of the body that carries the free joint with MjcfOptions::floating_base: n / 2 (body 0

@@ -698,6 +698,8 @@ void solve_dynamic(const TreeModel& tree, const ContactSet& contacts, const Moti
   require(std::isfinite(opt.max_step) && opt.max_step > 0, "motion options.max_step", opt.max_step, "s", "must be > 0");
   require(std::isfinite(opt.fall_tilt) && opt.fall_tilt > 0, "motion options.fall_tilt", opt.fall_tilt, "rad",
           "must be > 0");
+  require(std::isfinite(opt.fall_com_fraction) && opt.fall_com_fraction > 0 && opt.fall_com_fraction < 1,
+          "motion options.fall_com_fraction", opt.fall_com_fraction, "", "must be in (0, 1)");
   if (spec.phases.front().feet.empty())
     throw InputError("motion " + spec.name + ": a motion cannot begin without contacts (flight): a flight enters with "
                      "the state of the phase before it (or is recorded, source: csv)");

@@ -47,6 +47,23 @@ json to_json(const MotionResult& r) {
   }
   j["phases"] = phases;
   j["reasons"] = r.reasons;
+  j["fell"] = r.fell;
+  json touchdowns = json::array();
+  for (const Touchdown& td : r.touchdowns) {
+    json impulse = json::object(), held = json::object();
+    for (std::size_t f = 0; f < r.foot_names.size(); ++f)
+      if (td.active[f]) {
+        impulse[r.foot_names[f]] = vec3(td.impact.impulse_W[f], "touchdown impulse");
+        held[r.foot_names[f]] = vec3(td.held_impulse_W[f], "touchdown impulse");
+      }
+    touchdowns.push_back({{"t_s", fin(td.t, "touchdown time")},
+                          {"phase", td.phase},
+                          {"impulse_N_s", impulse},
+                          {"held_joints_impulse_N_s", held},
+                          {"energy_lost_J", fin(td.impact.energy_before - td.impact.energy_after, "impact energy")},
+                          {"feasible", td.impact.feasible}});
+  }
+  j["touchdowns"] = touchdowns;
   json peak = json::object(), peak_t = json::object(), fm = json::object(), ff = json::object(), kinds = json::object();
   for (std::size_t k = 0; k < r.joint_names.size(); ++k) {
     peak[r.joint_names[k]] = fin(r.peak_tau[static_cast<int>(k)], "peak torque");

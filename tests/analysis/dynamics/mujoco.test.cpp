@@ -411,19 +411,22 @@ TEST_CASE("motion: a squat recorded from MuJoCo (the exported free-base MJCF on 
   opt.floating_base = true;
   opt.foot_radius = 1e-4;   // [m] small: the sphere's contact point is r below blue's foot point (see the tolerance)
   opt.timestep = 2e-4;      // [s]
+  // Stiff contacts: time constant 2 ms, critically damped (solref), impedance close to 1 from the
+  // first 0.1 mm of penetration (solimp); the time constant is 10 timesteps (MuJoCo's rule: >= 2).
+  opt.contact_time_constant = 0.002;
+  opt.contact_damping_ratio = 1.0;
+  opt.contact_solimp = {0.99, 0.999, 1e-4, 0.5, 2};
   Loaded mj;
   load(mj, model, e.extras, "recorded", opt);
   mj.m->opt.disableflags &= ~mjDSBL_CONSTRAINT;  // contacts on (load() switches them off)
-  // Stiff contacts: time constant 2 ms, critically damped (solref), impedance close to 1 from the
-  // first 0.1 mm of penetration (solimp); the time constant is 10 timesteps (MuJoCo's guideline: >= 2).
   int geom_foot[2] = {mj_name2id(mj.m, mjOBJ_GEOM, (model.base_name + "_contact").c_str()),
                       mj_name2id(mj.m, mjOBJ_GEOM, (model.tool_name + "_contact").c_str())};
   REQUIRE(geom_foot[0] >= 0);
   REQUIRE(geom_foot[1] >= 0);
+  // The exported softness reached MuJoCo on the feet and the ground.
   for (int g = 0; g < mj.m->ngeom; ++g) {
-    mj.m->geom_solref[mjNREF * g] = 0.002, mj.m->geom_solref[mjNREF * g + 1] = 1.0;
-    const double imp[5] = {0.99, 0.999, 1e-4, 0.5, 2};
-    for (int k = 0; k < 5; ++k) mj.m->geom_solimp[mjNIMP * g + k] = imp[k];
+    CHECK(mj.m->geom_solref[mjNREF * g] == 0.002);
+    CHECK(mj.m->geom_solimp[mjNIMP * g + 2] == 1e-4);
   }
   // Feet of the tree in the MJCF: r_foot on the stance shin (geom 0), l_foot the tool point (geom 1).
   REQUIRE(robot.contacts.feet.size() == 2);
@@ -549,12 +552,12 @@ TEST_CASE("motion: a squat recorded from MuJoCo (the exported free-base MJCF on 
     const Eigen::VectorXd tau = s.contact.tau - (J0.topRows<3>().rightCols(nj).transpose() * (internal * u) -
                                                  J1.topRows<3>().rightCols(nj).transpose() * (internal * u));
     for (int j = 0; j < nj; ++j) {
-      const double e = std::abs(tau[j] - mj_tau[k][j]);
-      max_tau = std::max(max_tau, e), sum_tau += e * e, ++n_tau;
+      const double err = std::abs(tau[j] - mj_tau[k][j]);
+      max_tau = std::max(max_tau, err), sum_tau += err * err, ++n_tau;
     }
     for (int i = 0; i < 2; ++i) {
-      const double e = ((i == 0 ? fa : fb) - mj_force[k][i]).norm();
-      max_f = std::max(max_f, e), sum_f += e * e, ++n_f;
+      const double err = ((i == 0 ? fa : fb) - mj_force[k][i]).norm();
+      max_f = std::max(max_f, err), sum_f += err * err, ++n_f;
       max_fz = std::max(max_fz, mj_force[k][i].z());
     }
     max_internal = std::max(max_internal, std::abs(internal));
