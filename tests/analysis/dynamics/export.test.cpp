@@ -170,3 +170,25 @@ TEST_CASE("mjcf: a floating base needs the stance body's inertia and a root body
   opt.foot_radius = 0;
   CHECK_THROWS_WITH(to_mjcf(m, "BLUE", e.extras, opt), Catch::Contains("foot_radius"));
 }
+
+TEST_CASE("mjcf: the contact softness is written on the feet and the ground only when stated, and a time constant "
+          "under 2 timesteps is refused",
+          "[analysis][dynamics][mjcf][errors]") {
+  const Exported e = blue_exported();
+  const Model& m = e.robot.model;
+  MjcfOptions opt;
+  opt.floating_base = true;
+  CHECK(values(to_mjcf(m, "BLUE", e.extras, opt), "geom", "solref").empty());  // default: MuJoCo's own
+  opt.timestep = 2e-4;
+  opt.contact_time_constant = 0.002;
+  opt.contact_solimp = {0.99, 0.999, 1e-4, 0.5, 2};
+  const std::string x = to_mjcf(m, "BLUE", e.extras, opt);
+  CHECK(values(x, "geom", "solref") == std::vector<double>{0.002, 0.002, 0.002});  // ground, two feet
+  CHECK(values(x, "geom", "solimp") == std::vector<double>{0.99, 0.99, 0.99});
+  opt.contact_time_constant = 3e-4;
+  CHECK_THROWS_WITH(to_mjcf(m, "BLUE", e.extras, opt),
+                    Catch::Contains("mjcf.contact_time_constant") && Catch::Contains("2 timesteps"));
+  opt.contact_time_constant = 0.002;
+  opt.contact_solimp[0] = 1.5;
+  CHECK_THROWS_WITH(to_mjcf(m, "BLUE", e.extras, opt), Catch::Contains("contact_solimp"));
+}
