@@ -25,6 +25,12 @@ if(TARGET blue_topopt_petsc)  # --solver petsc (topopt/petsc), when PETSc is fou
   target_link_libraries(blue_cli PUBLIC blue::topopt_petsc)
 endif()
 
+if(TARGET blue_gait)  # blue gait (analysis/gait), when IPOPT is found
+  target_sources(blue_cli PRIVATE cli/cmd_gait.cpp)
+  target_link_libraries(blue_cli PUBLIC blue::gait)
+  target_compile_definitions(blue_cli PRIVATE BLUE_WITH_GAIT)
+endif()
+
 add_executable(blue main.cpp)
 target_link_libraries(blue PRIVATE blue_cli)
 blue_warnings(blue)

@@ -410,3 +410,15 @@ motions:                            # trajectories: joint_sines stays the clampe
     phases: [{contacts: right, duration: 4 s}]
     joints:
       l_hip_flexion: {amplitude: 30 deg, period: 2 s}   # paper: 30 to -30 deg; assumed period, as trajectories hip_sweep
+
+# Walking (analysis/gait, `blue gait --gait walk`): one single-support step found by trapezoidal
+# collocation (IPOPT), the rigid impact at touchdown, periodic through the mirror: section. A modest
+# default for a 2.4 kg biped with 0.2 m femur and shin (a 0.4 m leg):
+gaits:
+  - name: walk
+    description: slow level walk, the step a fraction of the leg, the knees near the standing bend
+    step_length: 0.06 m             # assumed: 15 % of the 0.4 m leg; short steps keep the hip angles small and the impact mild
+    step_time: 0.5 s                # assumed: ~0.8 of the leg's pendulum half period (pi sqrt(0.4 m / g) = 0.63 s): 0.12 m/s, Froude number v^2/(g l) = 0.004
+    clearance: 0.02 m               # assumed: 2 cm above a level lab floor at mid-step
+    cost: torque_squared            # the integral of the sum of squared joint torques (actuator copper losses scale with tau^2)
+    knots: 21                       # assumed: h = 25 ms between knots

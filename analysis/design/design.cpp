@@ -19,7 +19,7 @@ namespace {
 const std::vector<std::string> kSections = {
     "design",   "environment", "materials", "requirements", "transmission", "printed_parts",
     "shin",     "bodies",      "robot",     "motor",        "driver",       "control",
-    "trajectories", "tests", "contacts", "mirror", "motions"};
+    "trajectories", "tests", "contacts", "mirror", "motions", "gaits"};
 
 void parse_header(const DesignNode& root, Design& d) {
   const DesignNode h = root.child("design");

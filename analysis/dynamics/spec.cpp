@@ -675,6 +675,7 @@ DynamicsSpec parse_dynamics(const DesignNode& root, double gravity) {
   s.trajectories = parse_trajectories(root.child("trajectories"), s.robot);
   if (root.has("contacts")) s.contacts = parse_contacts(root.child("contacts"), s.robot);
   if (root.has("mirror")) s.mirror = parse_mirror(root.child("mirror"), s.robot);
+  if (root.has("gaits")) s.gaits = gait::parse_gaits(root.child("gaits"));
   if (root.has("motions")) s.motions = parse_motions(root.child("motions"), s.robot, s.contacts ? &*s.contacts : nullptr);
   return s;
 }

@@ -21,6 +21,7 @@
 #include "analysis/dynamics/actuator.hpp"
 #include "analysis/dynamics/contact.hpp"
 #include "analysis/dynamics/model.hpp"
+#include "analysis/gait/gait_spec.hpp"
 
 namespace blue::dynamics {
 
@@ -188,6 +189,7 @@ struct DynamicsSpec {
   std::optional<ContactsSpec> contacts;  ///< `contacts:` (absent: only the clamped-shin model)
   MirrorSpec mirror;                     ///< `mirror:` (absent: disabled)
   std::vector<MotionSpec> motions;       ///< `motions:`
+  std::vector<gait::GaitSpec> gaits;     ///< `gaits:` (analysis/gait/gait_spec.hpp)
   double gravity = 9.81;  ///< |g| [m/s²], along -z of W
 };
 

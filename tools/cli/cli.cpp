@@ -183,6 +183,9 @@ int run(int argc, const char* const* argv) {
   register_fit(app, cli);
   register_size(app, cli);
   register_diff(app, cli);
+#ifdef BLUE_WITH_GAIT
+  register_gait(app, cli);
+#endif
   const bool json = wants_json(argc, argv);
   try {
     check_subcommand_names(app, argc, argv);

@@ -58,6 +58,7 @@ void register_dynamics(CLI::App& app, Cli& cli);  // blue dynamics, blue motors,
 void register_fit(CLI::App& app, Cli& cli);       // blue fit (bench log -> identified parameters)
 void register_size(CLI::App& app, Cli& cli);      // blue size (design search: check/sizing)
 void register_diff(CLI::App& app, Cli& cli);      // blue diff (two designs or two results.json)
+void register_gait(CLI::App& app, Cli& cli);      // blue gait (built with IPOPT: BLUE_WITH_GAIT)
 
 /// A file the user names as an output (`blue init FILE`, `blue migrate OLD NEW`, `--stl`,
 /// `--stress-csv`, `blue export urdf|mjcf FILE`), checked before any work by the one write

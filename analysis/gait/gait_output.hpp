@@ -1,0 +1,35 @@
+#pragma once
+/// A solved gait step as files: the recorded-motion CSV that motion.hpp reads (`source: csv`)
+/// and its JSON summary.
+#include <nlohmann/json.hpp>
+#include <string>
+
+#include "analysis/dynamics/contact.hpp"
+#include "analysis/gait/gait_problem.hpp"
+
+namespace blue::gait {
+
+/// The step as CSV text in the recorded-motion format (motion.hpp): t_s, base_x_m, base_y_m,
+/// base_z_m, base_roll_rad, base_pitch_rad, base_yaw_rad (the pelvis = the tree's root body,
+/// in the walking frame; R = Rz(yaw) Ry(pitch) Rx(roll)), <joint>_rad in the tree's joint order,
+/// <foot>_contact (the stance foot 1, the other 0), sampled every `sample_period` [s] (the
+/// knot spacing divided into a whole number of samples, so every knot is a sample) from the
+/// trapezoidal method's own state interpolant: within a knot interval
+/// q(t) = q_k + v_k s + (v_{k+1} - v_k) s² / (2h), s = t - t_k, which meets every knot's q and v.
+/// Throws InputError for a sample_period <= 0 or a contact set without the gait's two feet.
+std::string gait_csv(const GaitResult& gait, const GaitModel& model, const dynamics::TreeModel& tree,
+                     const dynamics::ContactSet& contacts, double sample_period);
+
+/// Samples per knot interval that gait_csv uses for a requested sample period (>= 1).
+int samples_per_interval(const GaitResult& gait, double sample_period);
+
+/// JSON summary: {gait, feasible, converged, status, speed_m_s, step_length_m, step_time_s,
+/// cost, cost_unit, solver: {name, iterations, seconds, constraint_violation, transcription,
+/// derivatives, hessian}, impact: {impulse_Ns, joint_speed_jump_rad_s: {JOINT}}, checks:
+/// {max_dynamics_residual, max_periodicity_error, min_normal_force_N, min_friction_margin_N,
+/// touchdown_error_m, min_swing_height_m, mid_swing_height_m}, peak_tau_Nm: {JOINT},
+/// stall_torque_Nm: {JOINT}, envelope_use: {JOINT}, knots: [{t_s, q_rad: {JOINT}, tau_Nm: {JOINT},
+/// force_N: [x, y, z]}]}. `feasible`: converged and constraint violation <= `tolerance`.
+nlohmann::json to_json(const GaitResult& gait, double tolerance);
+
+}  // namespace blue::gait
