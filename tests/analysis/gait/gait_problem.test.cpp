@@ -14,6 +14,7 @@
 #include "analysis/dynamics/impact.hpp"
 #include "analysis/dynamics/motion.hpp"
 #include "analysis/dynamics/motors.hpp"
+#include "analysis/dynamics/tree_algorithms.hpp"
 #include "analysis/gait/gait_output.hpp"
 #include "analysis/gait/gait_problem.hpp"
 
@@ -87,12 +88,14 @@ TEST_CASE("gait_problem: the impact at touchdown is analysis/dynamics' impact ma
   CHECK(im.feasible);
 }
 
-TEST_CASE("gait_problem: the CSV replayed as a recorded motion gives the gait's joint torques (within 5 % of the "
-          "largest stall torque)",
-          "[analysis][gait][replay]") {
-  const Solved& s = solved();
-  const gait::GaitResult& r = s.r;
-  REQUIRE(r.converged);
+namespace {
+// The CSV of a solved gait replayed as a recorded motion; the largest joint-torque difference at
+// the interior knots and at the two end knots [N m], Newton's law for the CoM at the interior
+// knots [N], and the lowest swing-foot point over every sample [m].
+struct Replay {
+  double tau_interior = 0, tau_end = 0, newton = 0, min_swing_z = 1e9, residual = 0;
+};
+Replay replay(const Solved& s, const gait::GaitResult& r) {
   namespace fs = std::filesystem;
   const fs::path path = fs::temp_directory_path() / "blue_gait_replay_test.csv";
   const double period = 0.001;
@@ -105,13 +108,59 @@ TEST_CASE("gait_problem: the CSV replayed as a recorded motion gives the gait's 
   const dynamics::MotionResult m = dynamics::solve_motion(s.standing.tree, s.standing.contacts, ms);
   fs::remove(path);
   const int per = gait::samples_per_interval(r, period);
-  REQUIRE(static_cast<int>(m.samples.size()) == per * (static_cast<int>(r.t.size()) - 1) + 1);
-  double worst = 0;
-  for (std::size_t k = 0; k < r.t.size(); ++k) {
+  const int N = static_cast<int>(r.t.size());
+  REQUIRE(static_cast<int>(m.samples.size()) == per * (N - 1) + 1);
+  Replay out;
+  out.residual = m.max_residual;
+  const int stance = s.standing.contacts.index(s.problem.model.stance_foot);
+  const int swing = s.standing.contacts.index(s.problem.model.swing_foot);
+  // Interior knots: the filter's window centred. End knots: a one-sided window, where the
+  // trapezoidal interpolant's acceleration is the first or last interval's mean.
+  for (int k = 0; k < N; ++k) {
     const auto& sample = m.samples[k * per];
-    for (int i = 0; i < 6; ++i) worst = std::max(worst, std::abs(sample.contact.tau[i] - r.tau(static_cast<int>(k), i)));
+    double e = 0;
+    for (int i = 0; i < 6; ++i) e = std::max(e, std::abs(sample.contact.tau[i] - r.tau(k, i)));
+    const bool end = k == 0 || k == N - 1;
+    (end ? out.tau_end : out.tau_interior) = std::max(end ? out.tau_end : out.tau_interior, e);
+    if (!end) {
+      const Eigen::Vector3d lam = r.lambda.row(k).transpose();
+      const Eigen::Vector3d newton = m.total_mass * (sample.com_acc + Eigen::Vector3d(0, 0, m.gravity));
+      out.newton = std::max(out.newton, (newton - lam).norm());
+    }
+    (void)stance;
   }
-  std::cout << "replay: largest |tau_replay - tau_gait| at the knots " << worst << " N m, max residual "
-            << m.max_residual << '\n';
-  CHECK(worst <= 0.05 * r.stall_torque.maxCoeff());
+  dynamics::TreeData td(s.standing.tree);
+  const auto& foot = s.standing.contacts.feet[swing];
+  for (const auto& sample : m.samples) {
+    dynamics::tree_forward_kinematics(s.standing.tree, td, sample.q);
+    out.min_swing_z = std::min(out.min_swing_z, (td.X_WB[foot.body] * foot.X_BF).translation().z());
+  }
+  std::cout << "replay (" << N << " knots): largest |tau_replay - tau_gait| at the interior knots " << out.tau_interior
+            << " N m, at the end knots " << out.tau_end << " N m; |m (c'' - g) - lambda| at the interior knots "
+            << out.newton << " N; lowest swing foot " << out.min_swing_z << " m; max residual moment " << out.residual
+            << " N m\n";
+  return out;
+}
+}  // namespace
+
+TEST_CASE("gait_problem: the CSV replayed as a recorded motion gives the gait's joint torques and ground force, "
+          "within the trapezoidal method's error, which shrinks with the knot spacing",
+          "[analysis][gait][replay]") {
+  const Solved& s = solved();
+  REQUIRE(s.r.converged);
+  const Replay coarse = replay(s, s.r);
+  // 11 knots (h = 50 ms), BLUE's peak torque ~0.36 N m, weight 23 N: measured 0.043 N m, 0.13 N m.
+  CHECK(coarse.tau_interior <= 0.06);
+  CHECK(coarse.tau_end <= 0.2);
+  CHECK(coarse.newton <= 0.1 * s.r.lambda.col(2).maxCoeff());
+  // The swing foot stays above the floor between the knots too (the interpolant, every 1 ms) [m].
+  CHECK(coarse.min_swing_z >= -1e-3);
+  // Halving h cuts the interior error by >= 2.5 (second order would be 4; measured 3.6).
+  gait::GaitProblem finer = s.problem;
+  finer.spec.knots = 21;
+  const gait::GaitResult r21 = gait::solve_gait(finer);
+  REQUIRE(r21.converged);
+  const Replay fine = replay(s, r21);
+  CHECK(fine.tau_interior * 2.5 <= coarse.tau_interior);
+  CHECK(fine.newton * 2 <= coarse.newton);
 }
