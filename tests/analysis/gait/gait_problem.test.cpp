@@ -70,6 +70,31 @@ TEST_CASE("gait_problem: BLUE's default walk converges and its knots satisfy the
   for (int i = 0; i < s.problem.model.nj(); ++i) CHECK(r.peak_tau[i] <= r.stall_torque[i] * (1 + 1e-6));
 }
 
+TEST_CASE("gait_problem: the initial configuration is the mirror image of the touchdown configuration, point by point "
+          "(feet, abduction axes, the swing foot's lift-off velocity; 1e-6)",
+          "[analysis][gait][solution]") {
+  // The periodicity rows state joints and the pelvis's orientation only; on a mirror-symmetric
+  // chain the rest must follow. P reflects in the x-z plane, about the new stance foot.
+  const Solved& s = solved();
+  const gait::GaitResult& r = s.r;
+  REQUIRE(r.converged);
+  const gait::GaitModel& m = s.problem.model;
+  const int N = static_cast<int>(r.t.size());
+  const Eigen::Vector3d P(1, -1, 1);
+  const auto X0 = gait::chain_poses<double>(m, r.q.row(0).transpose());
+  const auto XN = gait::chain_poses<double>(m, r.q.row(N - 1).transpose());
+  const Eigen::Vector3d swing0 = gait::swing_foot_position(m, X0), swingN = gait::swing_foot_position(m, XN);
+  // The old stance foot (origin) seen from the new one, reflected, is where the swing foot starts.
+  CHECK((swing0 - P.cwiseProduct(Eigen::Vector3d::Zero() - swingN)).norm() <= 1e-6);
+  // The right abduction axis origin (pelvis frame origin, body 8) at t = 0 mirrors the left one (body 9) at touchdown.
+  REQUIRE(m.pelvis == 8);
+  CHECK((X0.p[8] - P.cwiseProduct(XN.p[9] - swingN)).norm() <= 1e-6);
+  CHECK((X0.p[9] - P.cwiseProduct(XN.p[8] - swingN)).norm() <= 1e-6);
+  // The swing foot's velocity at lift-off is the reflection of the old stance foot's after the impact.
+  const Eigen::Vector3d lift = gait::swing_foot_jacobian(m, X0) * r.v.row(0).transpose();
+  CHECK((lift - P.cwiseProduct(r.v_plus.head<3>())).norm() <= 1e-6);
+}
+
 TEST_CASE("gait_problem: the impact at touchdown is analysis/dynamics' impact map (impulse and joint speed jumps to 1e-6)",
           "[analysis][gait][cross-check]") {
   const Solved& s = solved();
