@@ -6,7 +6,7 @@
 /// touchdown (impact.hpp's equations), after which the swing foot is the new stance foot. The
 /// gait is periodic through the left-right mirror: the post-impact state, reflected in the
 /// sagittal plane (x-z of the walking frame) with the legs exchanged (design `mirror:`), is the
-/// initial state. Two steps so make one stride.
+/// initial state. Two steps make one stride.
 ///
 /// Transcription: trapezoidal collocation on N uniform knots over the fixed step time T
 /// (h = T / (N - 1)). Decision variables per knot k: q_k (the stance shin's three Euler angles and

@@ -15,6 +15,9 @@
 #include "core/input_error.hpp"
 #include "tools/cli/cli.hpp"
 #include "tools/cli/design_option.hpp"
+#ifdef BLUE_HAVE_PETSC
+#include "topopt/petsc/simp_petsc.hpp"
+#endif
 
 namespace blue::cli {
 
@@ -99,6 +102,12 @@ void register_gait(CLI::App& app, Cli& cli) {
     };
     progress(q, fmt::format("blue gait: {} ({} knots, step {:.4g} m in {:.4g} s), solving", g.name, g.knots,
                             g.step_length, g.step_time));
+#ifdef BLUE_HAVE_PETSC
+    // This blue links PETSc, and with it the MPI build of MUMPS beside the sequential one IPOPT was
+    // built with; the dynamic linker binds IPOPT's MUMPS calls to the MPI build, which needs MPI
+    // initialized (one rank is enough): without this, Open MPI aborts at MUMPS's MPI_Comm_f2c.
+    (void)topopt::petsc_rank();
+#endif
     const gait::GaitResult r = gait::solve_gait(problem, opt);
     progress(q, fmt::format("blue gait: {} after {} iterations in {:.3g} s", r.status, r.iterations, r.seconds));
     nlohmann::json j = gait::to_json(r, opt.constraint_tolerance * 100);
