@@ -62,6 +62,7 @@ GaitModel build(const dynamics::Model& chain, const FootSpec& stance, const Foot
     if (d.norm() > 1e-9) {
       const Eigen::Vector3d nrm = d.normalized();
       m.pelvis_reflection = Eigen::Matrix3d::Identity() - 2 * nrm * nrm.transpose();
+      m.pelvis_lateral = nrm;
     }
   }
   m.R_WD = R_h;
@@ -105,8 +106,11 @@ GaitModel gait_model_from_robot(const dynamics::Model& chain, const dynamics::Co
     throw InputError("gait: at the standing posture the swing foot is straight above or below the stance foot; no "
                      "walking direction");
   const double beta = M_PI / 2 - std::atan2(p.y(), p.x());
-  return build(chain, *stance, *swing, base_inertial, pelvis_chain_body,
-               Eigen::AngleAxisd(beta, Eigen::Vector3d::UnitZ()).toRotationMatrix());
+  GaitModel m = build(chain, *stance, *swing, base_inertial, pelvis_chain_body,
+                      Eigen::AngleAxisd(beta, Eigen::Vector3d::UnitZ()).toRotationMatrix());
+  // The pelvis's up direction at the standing posture (stance shin vertical).
+  m.pelvis_up = chain_poses<double>(m, q).R[m.pelvis].transpose() * Eigen::Vector3d::UnitZ();
+  return m;
 }
 
 void to_tree_state(const GaitModel& m, const dynamics::TreeModel& tree, const Eigen::VectorXd& q,

@@ -54,6 +54,8 @@ struct GaitModel {
   Eigen::Vector3d p_swing;                 ///< swing foot point in the last body's frame [m]
   int pelvis = -1;                         ///< chain index of the body carrying the free joint of the design (contacts.root)
   Eigen::Matrix3d pelvis_reflection = Eigen::Matrix3d::Identity();  ///< Q_P: the pelvis's mirror plane, pelvis frame (det -1)
+  Eigen::Vector3d pelvis_lateral = Eigen::Vector3d::UnitY();  ///< unit, pelvis frame: right to left hip (+y of W standing)
+  Eigen::Vector3d pelvis_up = Eigen::Vector3d::UnitZ();       ///< unit, pelvis frame: +z of W at the standing posture
   Eigen::Matrix3d R_WD = Eigen::Matrix3d::Identity();  ///< the design's world in the walking frame (a turn about z)
   Eigen::Isometry3d X_SP0 = Eigen::Isometry3d::Identity();  ///< not used by the dynamics: the design's frame {0} in body 5
   std::vector<std::string> joint_names;    ///< (nj)

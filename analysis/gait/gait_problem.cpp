@@ -208,6 +208,19 @@ struct Transcription {
       add(make_block(m, 2, range(L.q(k), nr), f), {k == mid ? P.spec.clearance : 0.0, P.min_foot_separation},
           {kInf, kInf}, fmt::format("swing_foot[{}]", k));
     }
+    // 5b. Posture: the pelvis's lateral axis near +y and its up axis near +z.
+    const double ct = std::cos(P.max_pelvis_tilt);
+    for (int k = 0; k < N; ++k) {
+      auto f = [&M](const auto& x) {
+        using T = typename std::decay_t<decltype(x)>::Scalar;
+        const Eigen::Matrix<T, 3, 3> R = chain_poses<T>(M, full<T>(x)).R[M.pelvis];
+        VecT<T> c(2);
+        c[0] = (R * M.pelvis_lateral.cast<T>()).y();
+        c[1] = (R * M.pelvis_up.cast<T>()).z();
+        return c;
+      };
+      add(make_block(m, 2, range(L.q(k), nr), f), {ct, ct}, {kInf, kInf}, fmt::format("pelvis_posture[{}]", k));
+    }
     // 6. Touchdown at the last knot: x = step length, z = 0, ż <= 0.
     {
       auto f = [&M, nr](const auto& x) {

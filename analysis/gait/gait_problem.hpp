@@ -22,6 +22,9 @@
 ///  - joint limits (bounds on q), actuator torque |τ| <= τ_stall (bounds on τ) and the linear
 ///    torque-speed envelope -τ_stall <= τ + τ_stall q̇ / ω_nl <= τ_stall (each joint's stall torque
 ///    and no-load speed at the joint, dynamics::stall_joint_torque / no_load_joint_speed);
+///  - posture: the pelvis within max_pelvis_tilt of its standing heading and level (without it,
+///    ∫τ² is lowest with the legs turned so that the joint axes line up with gravity, a walk
+///    sideways on the hip-flexion stops);
 ///  - swing foot: height >= 0 at every interior knot and >= clearance at the middle knot, at
 ///    least `min_foot_separation` beside the stance foot (no leg crossing), at touchdown
 ///    x = step length, z = 0, ż <= 0;
@@ -36,6 +39,7 @@
 /// gradient analytically; the Lagrangian's Hessian is IPOPT's limited-memory quasi-Newton
 /// (L-BFGS) approximation, not exact second derivatives. Sparse Jacobian: each block of rows
 /// declares only the variables it reads.
+#include <cmath>
 #include <functional>
 #include <string>
 #include <vector>
@@ -60,6 +64,9 @@ struct GaitProblem {
   double friction = NAN;                 ///< μ [-]
   double min_foot_separation = NAN;      ///< swing foot's least lateral distance from the stance foot [m]
   bool torque_speed_envelope = true;     ///< add the linear envelope rows
+  /// Largest tilt of the pelvis [rad]: its right-to-left axis within this angle of +y (heading and
+  /// roll) and its standing up-axis within this angle of +z (pitch and roll), at every knot.
+  double max_pelvis_tilt = 20 * M_PI / 180;
 };
 
 /// The problem for a design: its robot (built once, dynamics::build_robot), the base body's

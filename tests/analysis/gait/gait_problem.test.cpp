@@ -67,7 +67,11 @@ TEST_CASE("gait_problem: BLUE's default walk converges and its knots satisfy the
   CHECK(r.touchdown_error <= 1e-6);
   CHECK(r.min_swing_height >= -1e-6);
   CHECK(r.mid_swing_height >= s.problem.spec.clearance - 1e-6);
-  for (int i = 0; i < s.problem.model.nj(); ++i) CHECK(r.peak_tau[i] <= r.stall_torque[i] * (1 + 1e-6));
+  // Each actuator's stall torque and linear torque-speed envelope.
+  for (int i = 0; i < s.problem.model.nj(); ++i) {
+    CHECK(r.peak_tau[i] <= r.stall_torque[i] * (1 + 1e-6));
+    CHECK(r.peak_envelope_use[i] <= 1 + 1e-6);
+  }
 }
 
 TEST_CASE("gait_problem: the initial configuration is the mirror image of the touchdown configuration, point by point "
@@ -174,13 +178,15 @@ TEST_CASE("gait_problem: the CSV replayed as a recorded motion gives the gait's 
   const Solved& s = solved();
   REQUIRE(s.r.converged);
   const Replay coarse = replay(s, s.r);
-  // 11 knots (h = 50 ms), BLUE's peak torque ~0.36 N m, weight 23 N: measured 0.043 N m, 0.13 N m.
-  CHECK(coarse.tau_interior <= 0.06);
-  CHECK(coarse.tau_end <= 0.2);
+  // 11 knots (h = 50 ms), relative to the gait's peak |tau| (1.05 N m, the stance hip abduction):
+  // measured 6.8 % at the interior knots, 29 % at the end knots (one-sided filter window there).
+  const double peak = s.r.peak_tau.maxCoeff();
+  CHECK(coarse.tau_interior <= 0.1 * peak);
+  CHECK(coarse.tau_end <= 0.4 * peak);
   CHECK(coarse.newton <= 0.1 * s.r.lambda.col(2).maxCoeff());
   // The swing foot stays above the floor between the knots too (the interpolant, every 1 ms) [m].
   CHECK(coarse.min_swing_z >= -1e-3);
-  // Halving h cuts the interior error by >= 2.5 (second order would be 4; measured 3.6).
+  // Halving h cuts the interior error by >= 2.5 (second order would be 4; measured 3.0).
   gait::GaitProblem finer = s.problem;
   finer.spec.knots = 21;
   const gait::GaitResult r21 = gait::solve_gait(finer);
