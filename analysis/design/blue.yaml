@@ -416,7 +416,7 @@ motions:                            # trajectories: joint_sines stays the clampe
 # default for a 2.4 kg biped with 0.2 m femur and shin (a 0.4 m leg):
 gaits:
   - name: walk
-    description: slow level walk, the step a fraction of the leg, the knees near the standing bend
+    description: slow level walk, a short step with 2 cm clearance
     step_length: 0.06 m             # assumed: 15 % of the 0.4 m leg; short steps keep the hip angles small and the impact mild
     step_time: 0.5 s                # assumed: ~0.8 of the leg's pendulum half period (pi sqrt(0.4 m / g) = 0.63 s): 0.12 m/s, Froude number v^2/(g l) = 0.004
     clearance: 0.02 m               # assumed: 2 cm above a level lab floor at mid-step

@@ -38,6 +38,14 @@ blue_add_test(NAME test_tools_cli
   LIBS blue::analysis nlohmann_json::nlohmann_json)
 target_compile_definitions(test_tools_cli PRIVATE BLUE_EXE="$<TARGET_FILE:blue>")
 add_dependencies(test_tools_cli blue)
+# blue gait (built with IPOPT).
+if(TARGET blue_gait)
+  blue_add_test(NAME test_tools_gait
+    SOURCES cli_gait.test.cpp
+    LIBS blue::analysis nlohmann_json::nlohmann_json)
+  target_compile_definitions(test_tools_gait PRIVATE BLUE_EXE="$<TARGET_FILE:blue>")
+  add_dependencies(test_tools_gait blue)
+endif()
 
 # The kill test's rename-slowing shim (LD_PRELOAD): every rename sleeps BLUE_SLOW_RENAME_MS ms.
 add_library(blue_slow_rename MODULE slow_rename.cpp)
