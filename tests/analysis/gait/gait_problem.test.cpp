@@ -195,3 +195,21 @@ TEST_CASE("gait_problem: the CSV replayed as a recorded motion gives the gait's 
   CHECK(fine.tau_interior * 2.5 <= coarse.tau_interior);
   CHECK(fine.newton * 2 <= coarse.newton);
 }
+
+TEST_CASE("gait_problem: a design without the mirror map or with a flat foot is refused with the rule",
+          "[analysis][gait][errors]") {
+  auto problem_for = [](const std::string& from, const std::string& to) {
+    std::string text = design::embedded_design_text();
+    const auto at = text.find(from);
+    REQUIRE(at != std::string::npos);
+    text.replace(at, from.size(), to);
+    const design::Design d = design::load_design_text(text, "blue.yaml");
+    const dynamics::BuiltRobot b = dynamics::build_robot(d);
+    return gait::make_gait_problem(*d.dynamics, b, std::nullopt, d.dynamics->gaits.front());
+  };
+  CHECK_THROWS_WITH(problem_for("  enabled: true", "  enabled: false"),
+                    Catch::Matchers::Contains("mirror:") && Catch::Matchers::Contains("periodicity"));
+  CHECK_THROWS_WITH(problem_for("contact: point, friction: 0.6}    #",
+                                "contact: flat, friction: 0.6, polygon: [[0 m, -1 cm], [1 cm, 0 m], [0 m, 1 cm]]}    #"),
+                    Catch::Matchers::Contains("point feet only"));
+}
