@@ -213,3 +213,31 @@ TEST_CASE("gait_problem: a design without the mirror map or with a flat foot is 
                                 "contact: flat, friction: 0.6, polygon: [[0 m, -1 cm], [1 cm, 0 m], [0 m, 1 cm]]}    #"),
                     Catch::Matchers::Contains("point feet only"));
 }
+
+TEST_CASE("gait_problem: a second biped (examples/mini-biped.yaml: 130 mm links, its own masses and 50:1 motors) "
+          "gets a periodic gait to the same tolerances",
+          "[analysis][gait][solution]") {
+  // mini-biped states no contacts: the test gives it BLUE's (point feet at the chain's ends) and a gait.
+  std::ifstream in(std::string(BLUE_SOURCE_DIR) + "/examples/mini-biped.yaml");
+  std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  REQUIRE(text.find("\ncontacts:") == std::string::npos);
+  text += "\ncontacts:\n  root: C\n  feet:\n"
+          "    - {name: r_foot, side: right, body: r_shin, position: [0 m, 0 m, 0 m], contact: point, friction: 0.6}\n"
+          "    - {name: l_foot, side: left, body: F, position: [shin, 0 m, 0 m], contact: point, friction: 0.6}\n"
+          "gaits:\n  - {name: short, step_length: 0.04 m, step_time: 0.4 s, clearance: 0.015 m, knots: 11}\n";
+  const design::Design d = design::load_design_text(text, "mini-biped.yaml");
+  const dynamics::BuiltRobot b = dynamics::build_robot(d);
+  const gait::GaitProblem p = gait::make_gait_problem(*d.dynamics, b, std::nullopt, d.dynamics->gaits.front());
+  const gait::GaitResult r = gait::solve_gait(p);
+  std::cout << "mini-biped gait: " << r.status << ", " << r.iterations << " iterations, " << r.seconds
+            << " s, violation " << r.constraint_violation << ", cost " << r.cost << "\n  peak |tau| [N m]: "
+            << r.peak_tau.transpose() << " (stall " << r.stall_torque.maxCoeff() << ")\n";
+  REQUIRE(r.converged);
+  CHECK(r.constraint_violation <= 1e-6);
+  CHECK(r.max_dynamics_residual <= 1e-6);
+  CHECK(r.max_periodicity_error <= 1e-6);
+  CHECK(r.min_normal_force >= 0.0);
+  CHECK(r.min_friction_margin >= -1e-6);
+  CHECK(r.touchdown_error <= 1e-6);
+  CHECK(r.mid_swing_height >= 0.015 - 1e-6);
+}
