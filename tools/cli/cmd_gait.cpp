@@ -2,8 +2,10 @@
 #include <fmt/format.h>
 
 #include <filesystem>
+#include <unistd.h>
 #include <iostream>
 
+#include "analysis/dynamics/impact.hpp"
 #include "analysis/dynamics/motion.hpp"
 #include "analysis/dynamics/motion_json.hpp"
 #include "analysis/dynamics/motors.hpp"
@@ -71,6 +73,10 @@ void register_gait(CLI::App& app, Cli& cli) {
       "differentiation; quasi-Newton Hessian.\n"
       "The CSV is a recorded motion (motions: source: csv) in the walking frame (x forward, z up); its replay "
       "through the contact inverse dynamics gives the JSON's samples (the format of blue dynamics motion --json).\n"
+      "JSON: {gait, feasible, converged, status, speed_m_s, step_length_m, step_time_s, cost, solver: {name, "
+      "iterations, seconds, constraint_violation, ...}, impact: {impulse_Ns, joint_speed_jump_rad_s, "
+      "joint_impulse_Nms, transmission_impulse_Nms, energy_lost_J}, checks, peak_tau_Nm, stall_torque_Nm, "
+      "envelope_use, knots, samples, replay}\n"
       "Example:\n  blue gait --gait walk --out gait/\n"
       "Exit codes: 0 a feasible gait, 1 none found (the status says why), 2 bad input.");
   sub->callback([=, &cli] {
@@ -116,7 +122,8 @@ void register_gait(CLI::App& app, Cli& cli) {
     const std::string csv = gait::gait_csv(r, problem.model, robot.tree, robot.contacts, *period);
     namespace fs = std::filesystem;
     const fs::path dir = out->empty() ? fs::temp_directory_path() : fs::path(*out);
-    const fs::path csv_path = dir / (g.name + ".csv");
+    const fs::path csv_path =
+        out->empty() ? dir / fmt::format("blue-gait-{}-{}.csv", ::getpid(), g.name) : dir / (g.name + ".csv");
     write_text_atomically(csv_path, csv);
     dynamics::MotionSpec ms;
     ms.name = g.name;
@@ -127,6 +134,26 @@ void register_gait(CLI::App& app, Cli& cli) {
     const dynamics::MotionResult replay = dynamics::solve_motion(robot.tree, robot.contacts, ms);
     j["samples"] = dynamics::to_json(replay)["samples"];
     j["replay"] = {{"feasible", replay.feasible}, {"max_residual", replay.max_residual}, {"reasons", replay.reasons}};
+    // The impact by analysis/dynamics' impact map on the pre-impact state: the impulses per joint.
+    {
+      const int N = static_cast<int>(r.t.size());
+      Eigen::VectorXd qt, vt;
+      gait::to_tree_state(problem.model, robot.tree, r.q.row(N - 1).transpose(), r.v.row(N - 1).transpose(), qt, vt);
+      dynamics::TreeData td(robot.tree);
+      std::vector<bool> active(robot.contacts.feet.size(), false);
+      active[robot.contacts.index(problem.model.swing_foot)] = true;
+      dynamics::ImpactOptions io;
+      for (const auto& a : built.actuators) io.series_stiffness.push_back(a.series_stiffness);
+      const dynamics::ImpactResult im = dynamics::impact_map(robot.tree, td, robot.contacts, active, qt, vt, io);
+      nlohmann::json axis = nlohmann::json::object(), trans = nlohmann::json::object();
+      for (int i = 0; i < robot.tree.nj(); ++i) {
+        axis[robot.tree.joint_names[i]] = im.joint_axis_impulse[i];
+        trans[robot.tree.joint_names[i]] = im.transmission_impulse[i];
+      }
+      j["impact"]["joint_impulse_Nms"] = axis;
+      j["impact"]["transmission_impulse_Nms"] = trans;
+      j["impact"]["energy_lost_J"] = im.energy_before - im.energy_after;
+    }
     j["notes"] = robot.notes;
     if (out->empty()) {
       std::error_code ec;
