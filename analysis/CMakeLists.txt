@@ -8,6 +8,7 @@ add_library(blue_analysis
   design/yaml_lint.cpp
   design/design.cpp
   design/sha256.cpp
+  design/urdf_import.cpp
   materials/material.cpp
   materials/strength_validity.cpp
   ${CMAKE_CURRENT_BINARY_DIR}/embedded_design.cpp)
@@ -22,6 +23,18 @@ target_include_directories(blue_analysis PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(blue_analysis PUBLIC blue::core blue::meshes blue::topopt Eigen3::Eigen yaml-cpp nlohmann_json::nlohmann_json fmt::fmt)
 target_compile_features(blue_analysis PUBLIC cxx_std_17)
 blue_warnings(blue_analysis)
+
+# URDF import (`blue import urdf`) reads robots with urdfdom (Debian liburdfdom-dev); without it
+# the import says so and its tests are skipped.
+find_package(urdfdom QUIET)
+if(urdfdom_FOUND)
+  message(STATUS "urdfdom: found (blue import urdf)")
+  target_include_directories(blue_analysis PRIVATE ${urdfdom_INCLUDE_DIRS})
+  target_link_libraries(blue_analysis PRIVATE urdfdom::urdfdom_model)
+  target_compile_definitions(blue_analysis PUBLIC BLUE_HAVE_URDFDOM=1)
+else()
+  message(STATUS "urdfdom not found (liburdfdom-dev): blue import urdf is disabled")
+endif()
 
 # Each capability folder adds its sources with target_sources(blue_analysis PRIVATE ...).
 add_subdirectory(belt)

@@ -6,6 +6,7 @@ add_library(blue_cli
   cli/design_option.cpp
   cli/cmd_check.cpp
   cli/cmd_init.cpp
+  cli/cmd_import.cpp
   cli/cmd_migrate.cpp
   cli/cmd_catalogue.cpp
   cli/cmd_belt.cpp

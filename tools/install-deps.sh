@@ -11,7 +11,7 @@ set -euo pipefail
 packages=(build-essential cmake ninja-build pkg-config
           libeigen3-dev libcgal-dev libnlopt-dev libnlopt-cxx-dev libassimp-dev catch2
           libyaml-cpp-dev libcli11-dev nlohmann-json3-dev libfmt-dev libboost-dev libgmp-dev libmpfr-dev
-          libsuitesparse-dev libopenblas-dev libminizip-dev libzip-dev zlib1g-dev libpng-dev libmujoco-dev
+          libsuitesparse-dev libopenblas-dev libminizip-dev libzip-dev zlib1g-dev libpng-dev libmujoco-dev liburdfdom-dev
           pybind11-dev python3-dev python3-numpy python3-pytest python3-matplotlib)
 # The optional PETSc/MPI backend of blue topopt 3d (topopt/petsc) and mpiexec for its tests.
 if [ "${BLUE_WITHOUT_PETSC:-0}" != 1 ]; then packages+=(petsc-dev libopenmpi-dev openmpi-bin); fi

@@ -6,6 +6,7 @@ target_sources(blue_analysis PRIVATE
   ${CMAKE_CURRENT_SOURCE_DIR}/crba.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/actuator.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/spec.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/joint_tree.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/simulate.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/motors.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/urdf.cpp

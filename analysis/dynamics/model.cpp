@@ -50,9 +50,20 @@ void validate(const Model& m) {
   for (int i = 0; i < 3; ++i) require_finite(m.gravity_W[i], "gravity", "m/s^2");
   for (int i = 0; i < n; ++i) {
     const DhLink& l = m.link[i];
-    require_finite(l.a, joint_field(m, i, "a"), "m");
-    require_finite(l.alpha, joint_field(m, i, "alpha"), "rad");
-    require_finite(l.d, joint_field(m, i, "d"), "m");
+    if (l.placement) {
+      const Eigen::Matrix4d& P = l.placement->matrix();
+      for (int k = 0; k < 16; ++k) require_finite(P.data()[k], joint_field(m, i, "placement"), "m");
+      const Eigen::Matrix3d R = l.placement->linear();
+      const double err = (R.transpose() * R - Eigen::Matrix3d::Identity()).cwiseAbs().maxCoeff();
+      require(err <= 1e-9, joint_field(m, i, "placement rotation (|RᵀR - 1|)"), err, "",
+              "must be a rotation (orthonormal columns)");
+      require(R.determinant() > 0, joint_field(m, i, "placement rotation (det R)"), R.determinant(), "",
+              "must be a proper rotation (det R = +1, not a reflection)");
+    } else {
+      require_finite(l.a, joint_field(m, i, "a"), "m");
+      require_finite(l.alpha, joint_field(m, i, "alpha"), "rad");
+      require_finite(l.d, joint_field(m, i, "d"), "m");
+    }
     require_finite(l.theta_offset, joint_field(m, i, "theta_offset"), "rad");
     const Inertial& b = m.body[i];
     require(std::isfinite(b.mass) && b.mass > 0, body_field(m, i, "mass"), b.mass, "kg", "must be > 0");
@@ -123,9 +134,21 @@ Data::Data(const Model& model) : n(model.nq()) {
   sin_alpha.assign(n, nan);
 }
 
+DhLink placed_link(const Eigen::Isometry3d& placement) {
+  DhLink l;
+  l.placement = placement;
+  return l;
+}
+
 Eigen::Isometry3d dh_transform(const DhLink& l, double q) {
-  // Paper eq. "GeneralDenavit" = Craig (3.6).
   const double th = q + l.theta_offset;
+  if (l.placement) {
+    // T = P RotZ(θ).
+    Eigen::Isometry3d T = *l.placement;
+    T.linear() = l.placement->linear() * Eigen::AngleAxisd(th, Eigen::Vector3d::UnitZ()).toRotationMatrix();
+    return T;
+  }
+  // Paper eq. "GeneralDenavit" = Craig (3.6).
   const double ct = std::cos(th), st = std::sin(th), ca = std::cos(l.alpha), sa = std::sin(l.alpha);
   Eigen::Isometry3d T = Eigen::Isometry3d::Identity();
   T.linear() << ct, -st, 0.0,  //

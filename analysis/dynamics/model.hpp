@@ -7,10 +7,16 @@
 /// Conventions (all SI):
 /// - World frame W: the stance-foot contact point, z up (gravity along -z for the BLUE robot).
 /// - Frame {0} is fixed to the world (for BLUE: to the stance shin) at pose `X_W0`.
-/// - Frame {i} (i = 1..n) is the modified-DH frame of joint i; joint i turns about z_i.
-///   T_{i-1,i} = RotX(alpha_{i-1}) TransX(a_{i-1}) RotZ(theta_i) TransZ(d_i) with
-///   theta_i = q_i + theta_offset_i: the matrix printed in the BLUE paper, eq. "GeneralDenavit",
-///   and J. J. Craig, Introduction to Robotics, 3rd ed., eq. (3.6).
+/// - Frame {i} (i = 1..n) is the frame of joint i; joint i turns about z_i. Each joint is given
+///   either by a modified-DH row,
+///     T_{i-1,i} = RotX(alpha_{i-1}) TransX(a_{i-1}) RotZ(theta_i) TransZ(d_i) with
+///     theta_i = q_i + theta_offset_i: the matrix printed in the BLUE paper, eq. "GeneralDenavit",
+///     and J. J. Craig, Introduction to Robotics, 3rd ed., eq. (3.6);
+///   or by a general placement P_i (DhLink::placement: any rigid transform from frame {i-1} to
+///   the joint frame at theta_i = 0, whose z is the joint axis),
+///     T_{i-1,i} = P_i RotZ(theta_i),
+///   the form a URDF joint takes (analysis/dynamics/spec.hpp, tree designs). Both forms may mix
+///   in one chain; a DH row gives exactly the numbers it gave before placements existed.
 /// - Body i (moved by joint i) is rigidly attached to frame {i}: its inertial parameters are
 ///   given in frame {i} ("link frame"). Body 0 (the fixed stance shin) does not enter the
 ///   dynamics.
@@ -23,19 +29,27 @@
 #include <Eigen/Core>
 #include <Eigen/Geometry>
 #include <cmath>
+#include <optional>
 #include <string>
 #include <vector>
 
 namespace blue::dynamics {
 
-/// One row of a modified-DH table: the previous frame's a and alpha, and this joint's d and
-/// theta offset. Joints are revolute.
+/// One joint of the chain: a row of a modified-DH table (the previous frame's a and alpha, and
+/// this joint's d and theta offset), or a general placement. Joints are revolute.
 struct DhLink {
-  double a = NAN;             ///< a_{i-1} [m]: distance z_{i-1} -> z_i along x_{i-1}
-  double alpha = NAN;         ///< alpha_{i-1} [rad]: angle z_{i-1} -> z_i about x_{i-1}
-  double d = NAN;             ///< d_i [m]: distance x_{i-1} -> x_i along z_i
-  double theta_offset = 0.0;  ///< theta_i = q_i + theta_offset [rad]
+  double a = NAN;             ///< a_{i-1} [m]: distance z_{i-1} -> z_i along x_{i-1} (DH row only)
+  double alpha = NAN;         ///< alpha_{i-1} [rad]: angle z_{i-1} -> z_i about x_{i-1} (DH row only)
+  double d = NAN;             ///< d_i [m]: distance x_{i-1} -> x_i along z_i (DH row only)
+  double theta_offset = 0.0;  ///< theta_i = q_i + theta_offset [rad] (both forms)
+  /// General placement P_i: the joint frame at theta_i = 0 in frame {i-1} (rotation orthonormal,
+  /// right-handed; translation [m]); when set, T_{i-1,i} = P_i RotZ(theta_i) and a, alpha, d are
+  /// not used (leave them NaN).
+  std::optional<Eigen::Isometry3d> placement = std::nullopt;
 };
+
+/// A joint given by its placement P (see DhLink::placement), theta offset 0.
+DhLink placed_link(const Eigen::Isometry3d& placement);
 
 /// Mass properties of one body, in its link frame.
 struct Inertial {
@@ -80,7 +94,8 @@ struct Model {
   int nq() const { return static_cast<int>(link.size()); }
 };
 
-/// Validates a model: sizes agree, DH values finite, masses > 0, inertia tensors symmetric,
+/// Validates a model: sizes agree, DH values finite (or a placement finite with an orthonormal,
+/// right-handed rotation), masses > 0, inertia tensors symmetric,
 /// positive definite and satisfying the triangle inequality, limits ordered. Throws
 /// InputError naming the body or joint, the value and the rule.
 void validate(const Model& model);
@@ -96,6 +111,7 @@ struct Sym3 {
 /// Work of the link-frame recursions (recursive_kernel.hpp) for one frame {i}.
 struct LinkWork {
   double ct, st, ca, sa, a, d;  ///< cos θ_i, sin θ_i, cos α_{i-1}, sin α_{i-1}, a_{i-1} [m], d_i [m]
+  double ry;                    ///< placement rows only: (a, ry, d) = P_iᵀ p_i, the offset in the rotated frame [m]
   V3 w, wd, vd;                 ///< ω [rad/s], ω̇ [rad/s²], v̇ of the origin [m/s²] (gravity included), in {i}
   V3 f, nt;                     ///< force [N] and moment [N·m] on body i from body i-1, in {i}
   V3 ag;                        ///< -g in {i} [m/s²]
@@ -151,7 +167,8 @@ inline double joint_friction(const Model& model, int i, double v) {
   return model.friction[i] * std::tanh(v / model.friction_velocity);
 }
 
-/// The homogeneous transform T_{i-1,i} of one modified-DH row at joint angle q [rad].
+/// The homogeneous transform T_{i-1,i} of one joint at joint angle q [rad]: the modified-DH row's
+/// matrix, or P RotZ(q + theta_offset) for a placement.
 Eigen::Isometry3d dh_transform(const DhLink& link, double q);
 
 /// Forward kinematics of every frame: fills data.X_W, z_W, o_W, p_WBcm, I_W.

@@ -45,10 +45,7 @@ StandingRobot build_standing_robot(const DynamicsSpec& spec, const Model& chain,
     c.body = r.tree.body_index(f.body);
     Eigen::Isometry3d X_LF = Eigen::Isometry3d::Identity();
     X_LF.translation() = f.position;
-    X_LF.linear() = (Eigen::AngleAxisd(f.rpy.z(), Eigen::Vector3d::UnitZ()) *
-                     Eigen::AngleAxisd(f.rpy.y(), Eigen::Vector3d::UnitY()) *
-                     Eigen::AngleAxisd(f.rpy.x(), Eigen::Vector3d::UnitX()))
-                        .toRotationMatrix();
+    X_LF.linear() = f.R_LF;
     c.X_BF = r.tree.bodies[c.body].X_BL * X_LF;
     (void)k;
     c.kind = f.kind;

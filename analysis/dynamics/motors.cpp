@@ -511,6 +511,27 @@ MotorVerdict run_motor_verdict(const design::Design& d, const std::vector<NamedI
 std::vector<NamedInertial> inertials_from(const mass::MassResult& m, const DynamicsSpec& spec) {
   std::vector<NamedInertial> out;
   const auto& joints = spec.robot.joints;
+  if (spec.robot.tree_form) {
+    // A joint tree: the mass stage's bodies are URDF links (parts posed in each link's URDF frame),
+    // combined per chain body in its link frame.
+    std::vector<NamedInertial> by_link;
+    for (const mass::BodyResult& b : m.bodies) {
+      NamedInertial ni;
+      ni.body = b.name;
+      ni.inertial.mass = b.mp.mass;
+      ni.inertial.p_LLcm_L = b.mp.com;
+      ni.inertial.I_LLcm_L = b.mp.inertia_com;
+      by_link.push_back(ni);
+    }
+    const std::vector<Inertial> c = combine_link_inertials(spec.robot, by_link, "bodies.links");
+    for (std::size_t i = 0; i < joints.size(); ++i) {
+      if (!(c[i + 1].mass > 0))
+        throw InputError("bodies: no mass on chain body " + joints[i].body + " (moved by joint " + joints[i].name +
+                         "): the bodies: section needs a body for it or for a link merged into it");
+      out.push_back(NamedInertial{joints[i].body, c[i + 1]});
+    }
+    return out;
+  }
   for (std::size_t i = 0; i < joints.size(); ++i) {
     const mass::BodyResult* b = m.find(joints[i].body);
     if (!b)

@@ -83,6 +83,69 @@ Inertial parse_inertial(const DesignNode& b) {
   return in;
 }
 
+// `robot.joints` as a joint tree (URDF conventions): parsed, then turned into the chain from
+// robot.base_body to robot.tool (chain_of_tree).
+void parse_tree_joints(const DesignNode& joints, RobotSpec& s) {
+  for (const DesignNode& j : joints.elements()) {
+    j.expect_keys({"name", "type", "parent", "child", "origin", "axis", "lower", "upper", "effort", "velocity", "motor"});
+    for (const char* k : {"a", "alpha", "d", "theta_offset", "body"})
+      if (j.has(k)) j.fail(k, "a joint tree gives parent, child, origin and axis, not DH rows (one form for every joint)");
+    TreeJointSpec t;
+    t.where = j.where();
+    t.name = j.string("name");
+    for (const auto& prev : s.tree_joints)
+      if (prev.name == t.name) j.fail("name", "joint '" + t.name + "' appears twice");
+    t.type = j.has("type") ? j.choice("type", {"revolute", "continuous", "fixed"}) : std::string("revolute");
+    t.parent = j.string("parent");
+    t.child = j.string("child");
+    if (j.has("origin")) {
+      const DesignNode o = j.child("origin");
+      o.expect_keys({"xyz", "rpy"});
+      if (o.has("xyz")) t.origin.translation() = length3(o, "xyz");
+      if (o.has("rpy")) {
+        const std::vector<double> r = o.quantity_list("rpy", units::dim::angle, Bound::any);
+        if (r.size() != 3) o.fail("rpy", "must be a list of 3 angles [roll, pitch, yaw] (R = Rz(yaw) Ry(pitch) Rx(roll))");
+        t.origin.linear() = (Eigen::AngleAxisd(r[2], Eigen::Vector3d::UnitZ()) *
+                             Eigen::AngleAxisd(r[1], Eigen::Vector3d::UnitY()) *
+                             Eigen::AngleAxisd(r[0], Eigen::Vector3d::UnitX()))
+                                .toRotationMatrix();
+      }
+    }
+    if (t.type == "fixed") {
+      for (const char* k : {"lower", "upper", "effort", "velocity", "motor"})
+        if (j.has(k)) j.fail(k, "a fixed joint does not move (its child is merged into its parent)");
+    } else {
+      if (j.has("axis")) {
+        const DesignNode a = j.child("axis");
+        const auto el = a.elements();
+        if (el.size() != 3) j.fail("axis", "must be a list of 3 numbers [x, y, z] (a direction in the joint frame)");
+        const Eigen::Vector3d v(el[0].as_number(), el[1].as_number(), el[2].as_number());
+        if (!(v.norm() > 1e-12)) j.fail("axis", "must not be the zero vector");
+        t.axis = v / v.norm();
+      }
+      if (t.type == "continuous") {
+        t.lower = j.quantity_or("lower", units::dim::angle, -M_PI, Bound::any);
+        t.upper = j.quantity_or("upper", units::dim::angle, M_PI, Bound::any);
+      } else {
+        t.lower = j.quantity("lower", units::dim::angle, Bound::any);
+        t.upper = j.quantity("upper", units::dim::angle, Bound::any);
+      }
+      if (!(t.upper > t.lower)) j.fail("upper", "must be greater than lower");
+      if (j.has("effort")) t.effort = j.quantity("effort", units::dim::torque);
+      if (j.has("velocity")) t.velocity = j.quantity("velocity", units::dim::angular_velocity);
+    }
+    s.tree_joints.push_back(t);
+  }
+  if (s.tree_joints.empty()) joints.fail("", "must list at least one joint");
+  const ChainOfTree c = chain_of_tree(s.tree_joints, s.base_body, s.tool_name, s.p_tool, joints.where());
+  s.joints = c.joints;
+  s.link_frames = c.link_frames;
+  s.X_nT = c.X_nT;
+  // The tool frame is a link of its own in the exports: keep its name apart from the body names.
+  for (const JointSpec& js : s.joints)
+    if (js.body == s.tool_name) s.tool_name += "_tool";
+}
+
 RobotSpec parse_robot(const DesignNode& r) {
   r.expect_keys({"dimensions", "base_frame", "base_body", "tool", "joints", "standing", "damping", "friction",
                  "joint_limit", "bodies"});
@@ -100,14 +163,31 @@ RobotSpec parse_robot(const DesignNode& r) {
     s.X_W0.translation() = length3(b, "origin");
   }
   s.base_body = r.string_or("base_body", "base");
+  const DesignNode joints = r.child("joints");
+  // A joint tree (URDF conventions) or a modified-DH chain, one form for the whole list.
+  for (const DesignNode& j : joints.elements())
+    for (const char* k : {"parent", "child", "origin", "axis", "type"})
+      if (j.has(k)) s.tree_form = true;
   if (r.has("tool")) {
     const DesignNode t = r.child("tool");
-    t.expect_keys({"name", "position"});
-    s.tool_name = t.string("name");
-    s.p_tool = length3(t, "position");
+    if (s.tree_form && t.is_scalar()) {
+      s.tool_name = t.as_string();
+    } else {
+      t.expect_keys({"name", "position"});
+      s.tool_name = t.string("name");
+      s.p_tool = length3(t, "position");
+    }
+  } else if (s.tree_form) {
+    r.fail("tool", "a joint tree needs robot.tool: the other foot's link (the chain runs from robot.base_body to it)");
   }
-  const DesignNode joints = r.child("joints");
+  s.X_nT = Eigen::Isometry3d::Identity();
+  s.X_nT.translation() = s.p_tool;
+  if (s.tree_form) {
+    if (!r.has("base_body")) r.fail("base_body", "a joint tree needs robot.base_body: the stance foot's link");
+    parse_tree_joints(joints, s);
+  }
   for (const DesignNode& j : joints.elements()) {
+    if (s.tree_form) break;
     j.expect_keys({"name", "body", "a", "alpha", "d", "theta_offset", "lower", "upper", "motor"});
     JointSpec js;
     js.name = j.string("name");
@@ -142,6 +222,29 @@ RobotSpec parse_robot(const DesignNode& r) {
     l.expect_keys({"stiffness", "damping"});
     s.limit_stiffness = l.quantity("stiffness", units::dim::rotational_stiffness, Bound::non_negative);
     s.limit_damping = l.quantity("damping", units::dim::rotational_damping, Bound::non_negative);
+  }
+  if (s.tree_form) {
+    // Fallback inertials by URDF link, in each link's URDF frame, combined per chain body.
+    if (const auto b = r.optional_child("bodies")) {
+      std::vector<std::string> expected;
+      for (const LinkFrame& f : s.link_frames) expected.push_back(f.link);
+      b->expect_keys(expected);
+      std::vector<NamedInertial> by_link;
+      for (const auto& [name, node] : b->entries()) by_link.push_back(NamedInertial{name, parse_inertial(node)});
+      const std::vector<Inertial> c = combine_link_inertials(s, by_link, b->where());
+      for (int k = 1; k <= n; ++k) {
+        if (!(c[k].mass > 0)) {
+          std::string links;
+          for (const LinkFrame& f : s.link_frames)
+            if (f.chain_body == k) links += (links.empty() ? "" : ", ") + f.link;
+          b->fail("", "no mass on chain body " + s.joints[k - 1].body + " (moved by joint " + s.joints[k - 1].name +
+                          "; links " + links + "): give one of them an inertial");
+        }
+        s.bodies.push_back(NamedInertial{s.joints[k - 1].body, c[k]});
+      }
+      if (c[0].mass > 0) s.base_inertial = c[0];
+    }
+    return s;
   }
   {
     const DesignNode b = r.child("bodies");
@@ -317,8 +420,17 @@ MotorSpec parse_motor(const DesignNode& m) {
 void parse_joint_motors(const DesignNode& robot, RobotSpec& r) {
   std::size_t i = 0;
   for (const DesignNode& j : robot.child("joints").elements()) {
-    JointSpec& js = r.joints.at(i++);
-    if (!j.has("motor")) continue;
+    if (!j.has("motor")) {
+      ++i;
+      continue;
+    }
+    // By name: a joint tree's list holds fixed joints and is in any order.
+    JointSpec* found = r.tree_form ? nullptr : &r.joints.at(i);
+    for (JointSpec& c : r.joints)
+      if (r.tree_form && c.name == j.string("name")) found = &c;
+    ++i;
+    if (!found) j.fail("motor", "joint " + j.string("name") + " is not on the chain from robot.base_body to robot.tool");
+    JointSpec& js = *found;
     const DesignNode m = j.child("motor");
     if (m.is_map()) {
       std::vector<std::string> keys = rating_keys();
@@ -488,6 +600,15 @@ ContactsSpec parse_contacts(const DesignNode& c, const RobotSpec& robot) {
   ContactsSpec s;
   std::vector<std::string> bodies{robot.base_body};
   for (const auto& j : robot.joints) bodies.push_back(j.body);
+  // A joint tree: any link of the chain, stated in its URDF frame.
+  if (robot.tree_form) {
+    bodies.clear();
+    for (const LinkFrame& f : robot.link_frames) bodies.push_back(f.link);
+  }
+  auto chain_body_name = [&](const std::string& link) {
+    const int k = robot.find_link(link)->chain_body;
+    return k == 0 ? robot.base_body : robot.joints[k - 1].body;
+  };
   auto check_body = [&](const DesignNode& n, const std::string& key, const std::string& name) {
     if (std::find(bodies.begin(), bodies.end(), name) != bodies.end()) return;
     const std::string hint = design::nearest(name, bodies);
@@ -497,6 +618,7 @@ ContactsSpec parse_contacts(const DesignNode& c, const RobotSpec& robot) {
   };
   s.root_body = c.string("root");
   check_body(c, "root", s.root_body);
+  if (robot.tree_form) s.root_body = chain_body_name(s.root_body);
   for (const DesignNode& f : c.child("feet").elements()) {
     f.expect_keys({"name", "side", "body", "position", "rpy", "contact", "friction", "polygon"});
     FootSpec fs;
@@ -512,6 +634,16 @@ ContactsSpec parse_contacts(const DesignNode& c, const RobotSpec& robot) {
       const std::vector<double> r = f.quantity_list("rpy", units::dim::angle, Bound::any);
       if (r.size() != 3) f.fail("rpy", "must be a list of 3 angles [roll, pitch, yaw]");
       fs.rpy = Eigen::Vector3d(r[0], r[1], r[2]);
+    }
+    fs.R_LF = (Eigen::AngleAxisd(fs.rpy.z(), Eigen::Vector3d::UnitZ()) * Eigen::AngleAxisd(fs.rpy.y(), Eigen::Vector3d::UnitY()) *
+               Eigen::AngleAxisd(fs.rpy.x(), Eigen::Vector3d::UnitX()))
+                  .toRotationMatrix();
+    if (robot.tree_form) {
+      // Carried from the link's URDF frame into its chain body's link frame.
+      const LinkFrame* lf = robot.find_link(fs.body);
+      fs.position = lf->X_LU * fs.position;
+      fs.R_LF = lf->X_LU.linear() * fs.R_LF;
+      fs.body = chain_body_name(fs.body);
     }
     const std::string kind = f.choice("contact", {"point", "flat", "clamped"});
     fs.kind = kind == "point" ? ContactKind::point : kind == "flat" ? ContactKind::flat : ContactKind::clamped;
@@ -719,7 +851,7 @@ Model build_model(const DynamicsSpec& spec, const std::vector<Actuator>& actuato
   m.base_name = r.base_body;
   m.tool_name = r.tool_name;
   m.X_W0 = r.X_W0;
-  m.X_nT.translation() = r.p_tool;
+  m.X_nT = r.X_nT;
   m.damping = Eigen::VectorXd::Constant(n, r.damping);
   m.armature = Eigen::VectorXd::Zero(n);
   if (r.friction > 0) m.friction = Eigen::VectorXd::Constant(n, r.friction);
@@ -735,6 +867,10 @@ Model build_model(const DynamicsSpec& spec, const std::vector<Actuator>& actuato
     // the rotor sits on the other side of the spring and is simulated as its own state.
     if (a.series_stiffness == 0.0) m.armature[i] = a.reflected_inertia();
   }
+  if (!inertials && r.tree_form && r.bodies.empty())
+    throw InputError("dynamics model: the design gives no robot.bodies (fallback inertials), so the body inertials "
+                     "come from the bodies: section (the mass stage); run it first (blue check, or without "
+                     "--fallback-inertia)");
   const std::vector<NamedInertial>& src = inertials ? *inertials : r.bodies;
   if (static_cast<int>(src.size()) != n) {
     std::ostringstream s;

@@ -30,15 +30,38 @@ namespace blue::dynamics {
 inline constexpr double kMaxMotionDuration = 600.0;
 
 
-/// One joint of `robot.joints`.
+/// One movable joint of the chain, in q order (a DH row of `robot.joints`, or a revolute joint
+/// of a joint tree converted by the builder below).
 struct JointSpec {
   std::string name;   ///< "r_knee"
-  std::string body;   ///< body moved by this joint: "A"
-  DhLink dh;          ///< modified DH row
+  std::string body;   ///< body moved by this joint: "A" (tree designs: the URDF link it moves along the chain)
+  DhLink dh;          ///< modified DH row, or the placement of a tree joint
+  bool reversed = false;  ///< tree designs: the chain runs through this joint from its URDF child to its parent
   double lower = NAN, upper = NAN;  ///< range [rad]
   /// This joint's own gear motor (`robot.joints[i].motor`: a catalogue name, or a map with
   /// `model: custom` and the datasheet numbers as in `motor:`); empty: the `motor:` section's.
   std::optional<GearMotorRating> motor;
+};
+
+/// One joint of a joint tree in URDF conventions (`robot.joints[i]` with parent/child/origin/axis):
+/// the child link frame is C = P · origin · Rot(axis, q) (q = 0: C = P · origin).
+struct TreeJointSpec {
+  std::string name;
+  std::string type = "revolute";  ///< revolute | continuous | fixed
+  std::string parent, child;      ///< URDF link names
+  Eigen::Isometry3d origin = Eigen::Isometry3d::Identity();  ///< X_PJ: joint (child) frame in the parent at q = 0
+  Eigen::Vector3d axis = Eigen::Vector3d::UnitX();           ///< unit, in the joint frame (URDF's default x)
+  double lower = NAN, upper = NAN;  ///< range [rad] (movable joints)
+  double effort = NAN, velocity = NAN;  ///< the URDF's <limit effort velocity> [N·m], [rad/s], for reference only
+  std::string where;              ///< "file:line: robot.joints[i]"
+};
+
+/// Where a URDF link sits in the chain: the chain body that carries it (0 = the base, k = moved by
+/// joint k) and X_LU, the link's URDF frame U in that chain body's link frame L.
+struct LinkFrame {
+  std::string link;
+  int chain_body = 0;
+  Eigen::Isometry3d X_LU = Eigen::Isometry3d::Identity();
 };
 
 /// A body's mass properties by name (link frame = DH frame of the joint that moves it).
@@ -53,6 +76,9 @@ struct RobotSpec {
   std::string base_body = "base";       ///< the fixed body (BLUE: r_shin)
   std::string tool_name = "tool";       ///< end frame name (BLUE: l_foot)
   Eigen::Vector3d p_tool = Eigen::Vector3d::Zero();  ///< tool point in the last DH frame [m]
+  /// The tool frame in the last chain frame (tree designs: from the tool link's URDF frame and
+  /// p_tool, which is then given in that link's frame; DH designs: Trans(p_tool)).
+  Eigen::Isometry3d X_nT = Eigen::Isometry3d::Identity();
   std::vector<JointSpec> joints;        ///< in q order
   Eigen::VectorXd standing;             ///< standing posture q [rad] (n)
   double damping = 0.0;                 ///< viscous damping β [N·m·s/rad], every joint
@@ -61,7 +87,54 @@ struct RobotSpec {
   double limit_stiffness = NAN;         ///< joint-limit spring [N·m/rad]
   double limit_damping = NAN;           ///< joint-limit damper [N·m·s/rad]
   std::vector<NamedInertial> bodies;    ///< fallback inertials, in q order (until extracted)
+  /// Tree designs: the fallback inertial of the base body (links merged into chain body 0).
+  std::optional<Inertial> base_inertial;
+  // ---- tree designs (robot.joints in URDF form) ----
+  bool tree_form = false;               ///< robot.joints give parent/child/origin/axis
+  std::vector<TreeJointSpec> tree_joints;  ///< as written (fixed joints and joints off the chain too)
+  /// Every URDF link of the chain (on the path from base_body to the tool, or merged into a chain
+  /// body through fixed joints) with its chain body and X_LU; empty for DH designs.
+  std::vector<LinkFrame> link_frames;
+  /// The link frame of `link`, or nullptr.
+  const LinkFrame* find_link(const std::string& link) const;
 };
+
+/// The serial chain of a joint tree from `base_body` (the stance foot's link) to `tool_link` (the
+/// other foot): the unique path between them, each movable joint on it converted to a chain joint
+/// given by its placement (model.hpp), fixed joints merged into the body they hang from or carry.
+///
+/// Frames: chain body 0's link frame is base_body's URDF frame. For a movable joint with origin O
+/// and axis a (unit), R_a is a fixed rotation taking z to a (identity for a = +z, RotX(π) for
+/// a = -z, else the shortest rotation), and S_U = X_LU the URDF frame of the link the chain leaves
+/// from, in its chain body's frame:
+/// - traversed parent -> child (forward): placement P = S_U O R_a, the chain's axis is +a, and the
+///   child's URDF frame in its new chain frame is X_LU = R_aᵀ;
+/// - traversed child -> parent (reversed): with R_- = R_a RotX(π) (z to -a), P = S_U R_-, the
+///   chain's axis is -a (in the frame of the joint), and the parent's URDF frame is
+///   X_LU = R_-ᵀ O⁻¹.
+/// Sign rule: in both cases the chain coordinate is the URDF joint's own angle, q_chain = q_URDF
+/// (same sign, same limits, same standing posture and motions), since turning the parent by -q
+/// about a, seen from the child, is turning it by +q about -a. The chain's joint torque τ is
+/// the URDF joint's effort: the torque on the URDF child about +a (τ q̇ is the same power).
+/// A fixed joint merges: forward X_LU(child) = S_U O, reversed X_LU(parent) = S_U O⁻¹.
+/// Links off the path are merged when every joint leading to them is fixed; a movable one is an
+/// InputError naming the joint and its line. The tool point p_tool (in tool_link's URDF frame)
+/// gives X_nT. Throws InputError (with each joint's file:line) for a link with two parents, a
+/// loop, an unknown base or tool link (with the nearest name), a tool not reachable from the base.
+struct ChainOfTree {
+  std::vector<JointSpec> joints;       ///< movable joints in chain (q) order, dh = placement
+  std::vector<LinkFrame> link_frames;  ///< every link of the chain
+  Eigen::Isometry3d X_nT = Eigen::Isometry3d::Identity();  ///< tool frame in the last chain frame
+};
+ChainOfTree chain_of_tree(const std::vector<TreeJointSpec>& joints, const std::string& base_body,
+                          const std::string& tool_link, const Eigen::Vector3d& p_tool, const std::string& where);
+
+/// Inertials given per URDF link (in the link's URDF frame) combined per chain body, in that body's
+/// link frame (exact: each carried by X_LU, then summed with the parallel-axis theorem about the
+/// combined centre of mass). Returns (n + 1) inertials, index 0 the base; a chain body with no
+/// mass has mass 0. Throws InputError naming a link that is not part of the chain.
+std::vector<Inertial> combine_link_inertials(const RobotSpec& robot, const std::vector<NamedInertial>& by_link,
+                                             const std::string& what);
 
 /// `motor:`.
 struct MotorSpec {
@@ -124,9 +197,13 @@ struct TrajectoriesSpec {
 struct FootSpec {
   std::string name;                  ///< "r_foot"
   std::string side;                  ///< "right", "left" or "" (for `contacts: right` in a phase)
-  std::string body;                  ///< body name: robot.base_body or a joint's body
+  std::string body;                  ///< body name: robot.base_body or a joint's body (tree designs:
+                                     ///< as written any link of the chain; stored as its chain body)
   Eigen::Vector3d position = Eigen::Vector3d::Zero();  ///< contact point in the body's link (DH) frame [m]
-  Eigen::Vector3d rpy = Eigen::Vector3d::Zero();       ///< sole frame orientation in the link frame [rad]
+  Eigen::Vector3d rpy = Eigen::Vector3d::Zero();       ///< sole frame orientation in the link frame [rad], as written
+  /// The sole frame's rotation in the chain body's link frame (from rpy; tree designs: carried
+  /// from the URDF link frame the design states it in).
+  Eigen::Matrix3d R_LF = Eigen::Matrix3d::Identity();
   ContactKind kind = ContactKind::point;
   double friction = NAN;             ///< μ [-]
   std::vector<Eigen::Vector2d> polygon;  ///< flat: support polygon in the sole's x-y plane [m]

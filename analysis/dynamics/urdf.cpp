@@ -252,6 +252,20 @@ RobotExtras robot_extras(const BuiltRobot& robot, const DynamicsSpec& spec, cons
     // Behind a series spring the rotor is its own state, not armature of the rigid joint.
     e.rotor_inertia.push_back(a.series_stiffness > 0 ? 0.0 : a.motor.rotor_inertia);
   }
+  if (spec.robot.tree_form) {
+    // A joint tree: the links merged into the base body, combined in its frame.
+    std::vector<NamedInertial> by_link;
+    if (mass)
+      for (const mass::BodyResult& b : mass->bodies)
+        by_link.push_back(NamedInertial{b.name, Inertial{b.mp.mass, b.mp.com, b.mp.inertia_com}});
+    if (mass) {
+      const Inertial base = combine_link_inertials(spec.robot, by_link, "bodies.links")[0];
+      if (base.mass > 0) e.base_inertial = base;
+    } else if (spec.robot.base_inertial) {
+      e.base_inertial = spec.robot.base_inertial;
+    }
+    return e;
+  }
   if (mass) {
     if (const mass::BodyResult* b = mass->find(spec.robot.base_body)) {
       if (b->frame != 0)
@@ -474,8 +488,8 @@ Model read_urdf(const std::string& text, const std::string& src, const std::vect
       dh.theta_offset = std::atan2(-R(0, 1), R(0, 0));
       dh.a = p.x();
       dh.d = -std::sin(dh.alpha) * p.y() + std::cos(dh.alpha) * p.z();
-      if ((dh_transform(dh, 0.0).matrix() - X.matrix()).cwiseAbs().maxCoeff() > 1e-9)
-        throw InputError(where + ": origin is not a modified-DH transform RotX(alpha) TransX(a) RotZ(theta) TransZ(d)");
+      // An origin that is no modified-DH transform is kept as the joint's placement.
+      if ((dh_transform(dh, 0.0).matrix() - X.matrix()).cwiseAbs().maxCoeff() > 1e-9) dh = placed_link(X);
     }
     seen_revolute = true;
     m.link.push_back(dh);

@@ -21,10 +21,11 @@
 /// drake:gear_ratio carries the same number. Numbers carry 17 significant digits.
 ///
 /// Read: a small XML reader (elements, attributes, comments, declarations; enough for URDF)
-/// turns a serial-chain URDF back into a Model. Each joint origin must be a modified-DH
-/// transform (RotX(α) TransX(a) RotZ(θ) TransZ(d)) except the first, which becomes X_W0
-/// together with the fixed joints before it; the base is the link the first revolute joint
-/// hangs from.
+/// turns a serial-chain URDF back into a Model. A joint origin that is a modified-DH transform
+/// (RotX(α) TransX(a) RotZ(θ) TransZ(d)) becomes a DH row, any other origin the joint's
+/// placement (model.hpp); the first joint's origin becomes X_W0 together with the fixed joints
+/// before it; the base is the link the first revolute joint hangs from. Each joint's frame is
+/// its child link frame (axis "0 0 1"), as the export writes it.
 #include <optional>
 #include <string>
 #include <vector>
@@ -71,7 +72,7 @@ void write_urdf(const std::string& path, const Model& model, const std::string& 
 /// `expected_joints` is not empty, the revolute joints must have exactly these names in this
 /// order along the chain from the root ("joint order mismatch" otherwise). Throws InputError
 /// naming `source`, the element and the rule for malformed XML, a branching tree, a joint type
-/// other than revolute/fixed, a non-DH joint origin, a negative mass or a singular inertia.
+/// other than revolute/fixed, an axis other than "0 0 1", a negative mass or a singular inertia.
 Model read_urdf(const std::string& text, const std::string& source,
                 const std::vector<std::string>& expected_joints = {}, double gravity = 9.81);
 

@@ -162,7 +162,9 @@ BodiesSpec parse_bodies(const DesignNode& node, const std::map<std::string, Mate
     BodySpec body;
     body.name = b.string("name");
     if (!body_names.insert(body.name).second) b.fail("name", "duplicate body name '" + body.name + "'");
-    body.frame = static_cast<int>(b.integer("frame", 0));
+    // frame: the DH frame index of a DH design; a joint tree's bodies are URDF links, placed by
+    // the robot's link map instead (-1 when not given).
+    body.frame = b.has("frame") ? static_cast<int>(b.integer("frame", 0)) : -1;
     body.description = b.string_or("description", "");
     std::set<std::string> part_names;
     for (const auto& p : b.child("parts").elements()) {

@@ -108,7 +108,7 @@ struct PartSpec {
 /// One body (link) of the robot.
 struct BodySpec {
   std::string name;         ///< "A".."F", "r_shin"
-  int frame = 0;            ///< DH frame index of its link frame
+  int frame = 0;            ///< DH frame index of its link frame; -1 when not given (a joint tree: the link map places it)
   std::string description;
   std::vector<PartSpec> parts;
 };

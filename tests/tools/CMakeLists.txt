@@ -59,3 +59,12 @@ blue_add_test(NAME test_tools_leftovers
   LIBS nlohmann_json::nlohmann_json)
 target_compile_definitions(test_tools_leftovers PRIVATE BLUE_EXE="$<TARGET_FILE:blue>")
 add_dependencies(test_tools_leftovers blue)
+
+# `blue import urdf` on a 6-DoF biped written by the test: the chain against the URDF's own
+# kinematics, inertials and gravity torques (1e-9), and `blue check` on the imported design.
+blue_add_test(NAME test_tools_urdf_import
+  SOURCES urdf_import.test.cpp
+  LIBS blue::analysis
+  PROPERTIES SKIP_REGULAR_EXPRESSION "BLUE_TEST_SKIPPED:")
+target_compile_definitions(test_tools_urdf_import PRIVATE BLUE_EXE="$<TARGET_FILE:blue>")
+add_dependencies(test_tools_urdf_import blue)

@@ -171,6 +171,7 @@ int run(int argc, const char* const* argv) {
              exit_code_text());
   register_check(app, cli);
   register_init(app, cli);
+  register_import(app, cli);
   register_migrate(app, cli);
   register_materials(app, cli);
   register_belts(app, cli);

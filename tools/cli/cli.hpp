@@ -45,6 +45,7 @@ check::Progress progress_printer(bool quiet);
 // Subcommand registration: one function per tools/cli/cmd_<name>.cpp.
 void register_check(CLI::App& app, Cli& cli);     // blue check
 void register_init(CLI::App& app, Cli& cli);      // blue init
+void register_import(CLI::App& app, Cli& cli);    // blue import urdf
 void register_migrate(CLI::App& app, Cli& cli);   // blue migrate
 void register_materials(CLI::App& app, Cli& cli); // blue materials --list
 /// Prints the gear-motor catalogue (every field, its source) as text or JSON.
