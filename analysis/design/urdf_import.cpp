@@ -359,7 +359,28 @@ UrdfImport import_urdf(const std::string& path, const UrdfImportOptions& opt) {
     << "trajectories:\n"
     << "  zero_input:\n"
     << "    duration: 5 s\n"
-    << "  tracking: []                    # TO FILL: reference motions of the clamped-stance model\n\n";
+    << "  tracking:                       # TO FILL: reference motions of the clamped-stance model\n";
+  {
+    // One small swing of the other leg's joint at the pelvis, inside its range.
+    std::string swing;
+    for (const auto& l : t.ancestors(out.tool))
+      if (t.up.count(l) && t.up.at(l).first == pelvis) swing = t.up.at(l).second->name;
+    for (const auto& l : t.ancestors(out.tool))
+      if (swing.empty() || !ranges.count(swing)) {
+        if (t.up.count(l) && ranges.count(t.up.at(l).second->name)) swing = t.up.at(l).second->name;
+      }
+    if (ranges.count(swing)) {
+      const auto [lo, hi] = ranges[swing];
+      const double s0 = 0.0 >= lo && 0.0 <= hi ? 0.0 : 0.5 * (lo + hi);
+      const double amp = 0.9 * std::min({0.2, s0 - lo, hi - s0});
+      o << "    - name: swing\n"
+        << "      description: a small swing of " << swing << " (the other leg, at the pelvis) about the standing posture\n"
+        << "      duration: 4 s\n"
+        << "      joints:\n"
+        << "        " << swing << ": {amplitude: " << num(amp) << " rad, period: 2 s}\n";
+    }
+  }
+  o << "\n";
   // 5. Feet, floating base, mirror map, a standing motion.
   const std::string base_side = side_of(out.base_body) == "left" ? "left" : "right";
   const std::string tool_side = base_side == "right" ? "left" : "right";

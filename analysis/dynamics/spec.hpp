@@ -11,6 +11,14 @@
 /// l_hip_abduction, l_hip_flexion, l_knee. Its angular velocities ω_A = [θ̇1,0,0],
 /// ω_B = [θ̇1+θ̇2,0,0], ω_C = [θ̇1+θ̇2, θ̇3, 0] … imply that body A is the one moved by θ1
 /// (the right femur, the right shin being fixed), B by θ2, …, F by θ6 (the left shin).
+///
+/// A design may instead give `robot.joints` as a joint tree in URDF conventions (each joint with
+/// `parent`, `child`, `origin: {xyz, rpy}`, `axis`, `type: revolute | continuous | fixed`,
+/// limits; `blue import urdf` writes one): `robot.base_body` names the stance foot's link,
+/// `robot.tool` the other foot's, and the chain is the path between them (chain_of_tree below
+/// states the frames and the sign rule). Such a design states every body inertial, part pose
+/// (`bodies:`, `robot.bodies`) and foot position (`contacts.feet`) in the URDF link frames; the
+/// builder carries them into the chain's link frames (RobotSpec::link_frames).
 #include <Eigen/Geometry>
 #include <optional>
 #include <cmath>

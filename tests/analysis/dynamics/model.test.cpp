@@ -189,3 +189,37 @@ TEST_CASE("model: frame Jacobian matches finite differences of the forward kinem
     CHECK((J.block<3, 1>(3, k) - Eigen::Vector3d(W(2, 1), W(0, 2), W(1, 0))).norm() < 1e-8);
   }
 }
+
+TEST_CASE("model: joints given by their placements P = T(q = 0) reproduce the DH chain's kinematics, D, C q̇, G "
+          "and RNEA torques; a reflection is refused", "[analysis][dynamics][placement][regression]") {
+  // T_{i-1,i}(q) = RotX(α) TransX(a) RotZ(θ0 + q) TransZ(d) = T(0) RotZ(q): the placement form of
+  // the same chain, through the kernel's placement branch instead of its DH branch.
+  const Model dh = test::blue_like_model();
+  Model pl = dh;
+  for (DhLink& l : pl.link) l = placed_link(dh_transform(l, 0.0));
+  Data a(dh), b(pl);
+  std::mt19937 rng(7);
+  std::uniform_real_distribution<double> u(-1.5, 1.5);
+  for (int trial = 0; trial < 20; ++trial) {
+    Eigen::VectorXd q(6), v(6), qdd(6);
+    for (int i = 0; i < 6; ++i) q[i] = u(rng), v[i] = u(rng), qdd[i] = u(rng);
+    forward_kinematics(dh, a, q);
+    forward_kinematics(pl, b, q);
+    for (int i = 0; i < 8; ++i) CHECK((a.X_W[i].matrix() - b.X_W[i].matrix()).cwiseAbs().maxCoeff() < 1e-14);
+    compute_dcg(dh, a, q, v);
+    compute_dcg(pl, b, q, v);
+    CHECK((a.D - b.D).cwiseAbs().maxCoeff() < 1e-13);
+    CHECK((a.Cqd - b.Cqd).cwiseAbs().maxCoeff() < 1e-13);
+    CHECK((a.G - b.G).cwiseAbs().maxCoeff() < 1e-13);
+    const Eigen::VectorXd ta = rnea(dh, a, q, v, qdd);
+    const Eigen::VectorXd tb = rnea(pl, b, q, v, qdd);
+    CHECK((ta - tb).cwiseAbs().maxCoeff() < 1e-13);
+    // RNEA through the placement rows agrees with the Euler-Lagrange terms of the same rows.
+    CHECK((b.D * qdd + b.Cqd + b.G - tb).cwiseAbs().maxCoeff() < 1e-12);
+  }
+  Model bad = pl;
+  Eigen::Isometry3d P = *bad.link[2].placement;
+  P.linear().col(0) *= -1.0;  // a reflection
+  bad.link[2].placement = P;
+  CHECK_THROWS_WITH(validate(bad), Catch::Matchers::Contains("placement rotation (det R)"));
+}
