@@ -177,6 +177,30 @@ TEST_CASE("mjcf: MuJoCo's M and bias forces equal blue's on a chain with non-dia
 #endif
 }
 
+TEST_CASE("mjcf: MuJoCo's M and bias forces equal blue's on a chain whose joints are given by general "
+          "placements (URDF-like origins, no DH row)", "[analysis][dynamics][mjcf][mujoco][placement][tool]") {
+#ifndef BLUE_HAVE_MUJOCO
+  std::cout << "BLUE_TEST_SKIPPED: MuJoCo (libmujoco-dev) was not found when the build was configured\n";
+  return;
+#else
+  // Each joint placed by a seeded rotation about a random axis and a 5-20 cm offset: frames no DH
+  // row can write (the offsets have a y component in the rotated frame), through the kernel's
+  // placement branch and the MJCF writer's T(q = 0).
+  Model model = test::blue_like_model();
+  std::mt19937 rng(20261224u);
+  std::uniform_real_distribution<double> u(-1.0, 1.0), len(0.05, 0.2);
+  for (DhLink& l : model.link) {
+    Eigen::Isometry3d P = Eigen::Isometry3d::Identity();
+    P.linear() = Eigen::AngleAxisd(3.0 * u(rng), Eigen::Vector3d(u(rng), u(rng), u(rng)).normalized()).toRotationMatrix();
+    P.translation() = len(rng) * Eigen::Vector3d(u(rng), u(rng), u(rng)).normalized();
+    l = placed_link(P);
+  }
+  Loaded mj;
+  load(mj, model, RobotExtras{}, "placement");
+  compare(model, mj, 8, 11u);
+#endif
+}
+
 TEST_CASE("mjcf: with --floating-base every body's pose, centre of mass and inertia relative to the pelvis are "
           "blue's at seeded joint angles, and both point feet touch the ground at q = 0",
           "[analysis][dynamics][mjcf][mujoco][tool]") {
