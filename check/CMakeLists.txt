@@ -5,6 +5,8 @@
 file(GLOB BLUE_CHECK_STAGES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/stages/*.cpp)
 add_library(blue_check
   run.cpp
+  design_inputs.cpp
+  fitted_design.cpp
   pipeline.cpp
   stage_cache.cpp
   simp_store.cpp

@@ -11,6 +11,7 @@
 #include "meshes/io/read_mesh.hpp"
 #include "python/bindings.hpp"
 #include "python/convert.hpp"
+#include "check/design_inputs.hpp"
 
 namespace blue::python {
 namespace {
@@ -144,7 +145,7 @@ py::dict mass_of(const py::object& path, const py::object& material, const py::o
     mass::MassResult r;
     {
       py::gil_scoped_release release;
-      r = mass::compute_body_mass_properties(*d);
+      r = check::compute_body_mass_properties(*d);
     }
     py::dict out = to_python(mass::to_json(r)).cast<py::dict>();
     py::list bodies;

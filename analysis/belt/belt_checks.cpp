@@ -21,10 +21,10 @@ std::string fixed(double v, int d) {
   return o.str();
 }
 
-const TransmissionSpec& need_transmission(const design::Design& d) {
-  if (!d.transmission)
-    throw InputError(d.source_file + ": the design has no 'transmission' section; the belt checks need one");
-  return *d.transmission;
+const TransmissionSpec& need_transmission(const TransmissionInputs& in) {
+  if (!in.transmission)
+    throw InputError(in.where + ": the design has no 'transmission' section; the belt checks need one");
+  return *in.transmission;
 }
 
 }  // namespace
@@ -61,15 +61,15 @@ loads::LoadCase operating_case(const std::vector<TableRow>& rows, const loads::A
 
 }  // namespace
 
-TransmissionResult run_belt_checks(const design::Design& design, const loads::ActuatorLoads* loads) {
-  const TransmissionSpec& t = need_transmission(design);
+TransmissionResult run_belt_checks(const TransmissionInputs& in, const loads::ActuatorLoads* loads) {
+  const TransmissionSpec& t = need_transmission(in);
   TransmissionResult r;
   const std::vector<StageRatio> ratios = t.ratios();
 
   // 1) The design's operating point: its table at constant input power (when it states one).
   const bool table = t.has_operating_table();
   if (!table && !loads)
-    throw InputError(design.source_file + ": transmission: no operating table (input_power, input_speeds) and no "
+    throw InputError(in.where + ": transmission: no operating table (input_power, input_speeds) and no "
                      "dynamics result: nothing loads the belts; state the operating table or add the robot section");
   if (table) r.rows = speed_torque_table(t.input_speeds, t.input_power, ratios);
   r.overall_ratio = 1.0;
@@ -96,7 +96,7 @@ TransmissionResult run_belt_checks(const design::Design& design, const loads::Ac
   }
   if (table) r.load_cases.push_back(op);
   if (r.load_cases.empty())
-    throw InputError(design.source_file + ": transmission: no operating table and the dynamics gave no load case");
+    throw InputError(in.where + ": transmission: no operating table and the dynamics gave no load case");
   std::size_t g = 0;
   for (std::size_t i = 1; i < r.load_cases.size(); ++i)
     if (r.load_cases[i].input_torque > r.load_cases[g].input_torque) g = i;
@@ -225,7 +225,7 @@ TransmissionResult run_belt_checks(const design::Design& design, const loads::Ac
   }
 
   // 6) Requirements the transmission can decide.
-  const auto& req = design.requirements;
+  const auto& req = in.requirements;
   if (!table && std::isfinite(req.max_operating_torque) && loads && loads->demand_joint_torque) {
     // No operating table: the operating torque on the dynamics' demand only (the output speed is
     // each joint's motor.<joint>.min_output_speed; there is no input power to judge).
@@ -296,9 +296,9 @@ TransmissionResult run_belt_checks(const design::Design& design, const loads::Ac
   return r;
 }
 
-TransmissionResult run_transmission_checks(const design::Design& design, const loads::ActuatorLoads* loads) {
-  TransmissionResult r = run_belt_checks(design, loads);
-  const TransmissionSpec& t = *design.transmission;
+TransmissionResult run_transmission_checks(const TransmissionInputs& in, const loads::ActuatorLoads* loads) {
+  TransmissionResult r = run_belt_checks(in, loads);
+  const TransmissionSpec& t = *in.transmission;
   const loads::LoadCase& gov = r.load_cases[r.governing_case];
   const std::size_t n_stages = t.stages.size();
 
@@ -333,7 +333,7 @@ TransmissionResult run_transmission_checks(const design::Design& design, const l
     (void)n_stages;
     const double torque = r.load.shaft_torque[shaft_index];
     shaft::ShaftResult sr =
-        shaft::check_shaft(**which, pulley_loads, top_speed(shaft_index), torque, design.gravity, gov.name);
+        shaft::check_shaft(**which, pulley_loads, top_speed(shaft_index), torque, in.gravity, gov.name);
     for (auto c : sr.checks) {
       c.load_case = gov.name;
       c.torque = torque;
@@ -342,17 +342,17 @@ TransmissionResult run_transmission_checks(const design::Design& design, const l
     (which == &t.transmission_shaft ? r.transmission_shaft : r.internal_shaft) = std::move(sr);
   }
 
-  if (design.printed_parts) {
+  if (in.printed_parts) {
     stress::BeltHubLoads hub;
     std::map<std::string, double> hub_torque;
     for (std::size_t k = 0; k < r.stages.size(); ++k) {
       hub[r.stages[k].spec.name] = r.stages[k].governing.shaft_load_driver;
       hub_torque[r.stages[k].spec.name] = r.load.shaft_torque[k];
     }
-    r.printed_parts = stress::run_printed_part_checks(*design.printed_parts, hub);
+    r.printed_parts = stress::run_printed_part_checks(*in.printed_parts, hub);
     for (auto c : r.printed_parts->checks) {
       // A part loaded by a belt carries the governing case; others carry their stated force.
-      for (const auto& part : design.printed_parts->parts)
+      for (const auto& part : in.printed_parts->parts)
         if (c.id.rfind(part.key + ".", 0) == 0 && !part.load_from_belt.empty()) {
           c.load_case = gov.name;
           c.torque = hub_torque[part.load_from_belt];

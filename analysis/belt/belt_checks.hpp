@@ -33,7 +33,7 @@
 #include "analysis/belt/belt_drive.hpp"
 #include "analysis/belt/transmission_spec.hpp"
 #include "core/check_result.hpp"
-#include "analysis/design/design.hpp"
+#include "analysis/design/requirements.hpp"
 #include "analysis/loads/actuator_loads.hpp"
 #include "analysis/shaft/shaft_checks.hpp"
 #include "analysis/stress/printed_parts.hpp"
@@ -66,14 +66,24 @@ struct TransmissionResult {
   std::vector<std::string> notes;      ///< assumptions and paper-vs-physics disagreements
 };
 
-/// Belt stages, table, audit and requirement checks only. Throws InputError when the design
-/// has no transmission section.
+/// What the transmission checks read of a design: the transmission section, the requirements,
+/// the printed parts and gravity (check/design_inputs.hpp fills it from a Design).
+struct TransmissionInputs {
+  const TransmissionSpec* transmission = nullptr;          ///< required: InputError when null
+  design::Requirements requirements;                       ///< unset (NaN) values are not judged
+  const stress::PrintedPartsSpec* printed_parts = nullptr; ///< nullptr: no printed-part checks
+  double gravity = 9.81;                                   ///< |g| [m/s^2], for the shafts' own weight
+  std::string where;                                       ///< the design file's name, for messages
+};
+
+/// Belt stages, table, audit and requirement checks only. Throws InputError when there is no
+/// transmission section.
 /// `loads` (from the dynamics) adds the dynamics-peak and stall cases and limits the operating
 /// point to what the actuator delivers; nullptr checks the operating point alone.
-TransmissionResult run_belt_checks(const design::Design& design, const loads::ActuatorLoads* loads = nullptr);
+TransmissionResult run_belt_checks(const TransmissionInputs& inputs, const loads::ActuatorLoads* loads = nullptr);
 
 /// run_belt_checks plus the shafts and the printed parts (each when the design has it).
-TransmissionResult run_transmission_checks(const design::Design& design,
+TransmissionResult run_transmission_checks(const TransmissionInputs& inputs,
                                            const loads::ActuatorLoads* loads = nullptr);
 
 /// JSON: {"belt": {"stages": [{name, belt, pitch, driver_teeth, driven_teeth, ratio,

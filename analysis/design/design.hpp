@@ -23,6 +23,7 @@
 
 #include "analysis/design/design_node.hpp"
 #include "analysis/design/overrides.hpp"
+#include "analysis/design/requirements.hpp"
 #include "analysis/materials/material.hpp"
 #include "analysis/belt/transmission_spec.hpp"
 #include "analysis/stress/printed_parts.hpp"
@@ -33,12 +34,6 @@
 #include "core/units.hpp"
 
 namespace blue::design {
-
-/// The paper's design requirements ("Design requirements" section).
-struct Requirements {
-  double max_operating_torque = NAN;  ///< [N·m], the paper: 2 N·m
-  double min_output_speed = NAN;      ///< [rad/s] at the actuator output, the paper: 70 rpm
-};
 
 /// A loaded design. Sections that a file leaves out are empty optionals; a stage that needs
 /// one refuses to run with a message naming it.

@@ -427,18 +427,6 @@ MotorVerdict motor_verdict(const Model& model, const std::vector<Actuator>& act,
   return v;
 }
 
-double design_belt_reduction(const design::Design& d, std::string* source) {
-  if (d.transmission && !d.transmission->stages.empty()) {
-    double r = 1.0;
-    for (const auto& st : d.transmission->stages) r *= st.ratio().ratio();  // belt module's StageRatio
-    if (source) *source = "transmission.stages (belt module)";
-    return r;
-  }
-  if (!d.dynamics) throw InputError(d.source_file + ": the design has no 'robot' section");
-  if (source) *source = "motor.belt_stages (fallback tooth counts)";
-  return fallback_belt_reduction(d.dynamics->motor);
-}
-
 BuiltRobot build_robot(const DynamicsSpec& spec, double belt_reduction, std::string belt_reduction_source,
                        const std::vector<NamedInertial>* inertials) {
   BuiltRobot b;
@@ -447,15 +435,6 @@ BuiltRobot build_robot(const DynamicsSpec& spec, double belt_reduction, std::str
   b.actuators = build_actuators(spec, b.belt_reduction);
   b.model = build_model(spec, b.actuators, inertials);
   return b;
-}
-
-BuiltRobot build_robot(const design::Design& d, const std::vector<NamedInertial>* inertials) {
-  if (!d.dynamics)
-    throw InputError(d.source_file + ": the design has no 'robot' section (and motor, driver, control, trajectories); "
-                     "the dynamics stage needs them");
-  std::string source;
-  const double reduction = design_belt_reduction(d, &source);
-  return build_robot(*d.dynamics, reduction, std::move(source), inertials);
 }
 
 MotorVerdict run_motor_verdict(const BuiltRobot& b, const DynamicsSpec& spec, const design::Requirements& requirements,
@@ -500,12 +479,6 @@ MotorVerdict run_motor_verdict(const BuiltRobot& b, const DynamicsSpec& spec, co
                       fmt(no_load_joint_speed(a) * kRpm, 4) + " rpm");
   }
   return v;
-}
-
-MotorVerdict run_motor_verdict(const design::Design& d, const std::vector<NamedInertial>* inertials,
-                               const VerdictOptions& options) {
-  const BuiltRobot b = build_robot(d, inertials);
-  return run_motor_verdict(b, *d.dynamics, d.requirements, inertials != nullptr, options);
 }
 
 std::vector<NamedInertial> inertials_from(const mass::MassResult& m, const DynamicsSpec& spec) {

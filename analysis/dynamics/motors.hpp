@@ -25,7 +25,7 @@
 #include <vector>
 
 #include "core/check_result.hpp"
-#include "analysis/design/design.hpp"
+#include "analysis/design/requirements.hpp"
 #include "analysis/dynamics/actuator.hpp"
 #include "analysis/dynamics/model.hpp"
 #include "analysis/dynamics/simulate.hpp"
@@ -122,10 +122,6 @@ struct VerdictOptions {
 MotorVerdict motor_verdict(const Model& model, const std::vector<Actuator>& actuators, const DynamicsSpec& spec,
                            const design::Requirements& requirements, const VerdictOptions& options = {});
 
-/// The belt reduction for the design: the transmission section's stages when present (belt
-/// module), else the motor section's fallback tooth counts. `source` receives which.
-double design_belt_reduction(const design::Design& design, std::string* source = nullptr);
-
 /// The model and actuators exactly as run_motor_verdict builds them.
 struct BuiltRobot {
   Model model;
@@ -147,13 +143,6 @@ BuiltRobot build_robot(const DynamicsSpec& spec, double belt_reduction, std::str
 MotorVerdict run_motor_verdict(const BuiltRobot& robot, const DynamicsSpec& spec,
                                const design::Requirements& requirements, bool extracted_inertials,
                                const VerdictOptions& options = {});
-
-/// Builds model and actuators from the design (inertials: the mass-properties extractor's
-/// per-body results, in q order, or nullptr for the design's fallback values) and runs the
-/// verdict. Throws InputError when the design has no robot section.
-MotorVerdict run_motor_verdict(const design::Design& design, const std::vector<NamedInertial>* inertials = nullptr,
-                               const VerdictOptions& options = {});
-BuiltRobot build_robot(const design::Design& design, const std::vector<NamedInertial>* inertials = nullptr);
 
 /// The mass-properties extractor's per-body results as the Model's inertials, in q order
 /// (body of joint i = robot.joints[i].body). Throws InputError when a body is missing or its

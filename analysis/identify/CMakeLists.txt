@@ -3,7 +3,6 @@ target_sources(blue_analysis PRIVATE
   ${CMAKE_CURRENT_SOURCE_DIR}/bench_log.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/bench_test.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/fit.cpp
-  ${CMAKE_CURRENT_SOURCE_DIR}/fitted_design.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/parameter.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/bench_tests_spec.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/bench_tests.cpp)

@@ -152,10 +152,8 @@ double initial_speed(const BenchLog& log, const std::vector<double>* ref_speed) 
 
 }  // namespace
 
-BenchSetup make_bench_setup(const design::Design& d, const BenchLog& log,
-                            const std::vector<dynamics::NamedInertial>* inertials) {
-  const dynamics::BuiltRobot robot = dynamics::build_robot(d, inertials);
-  const dynamics::DynamicsSpec& spec = *d.dynamics;
+BenchSetup make_bench_setup(const dynamics::BuiltRobot& robot, const dynamics::DynamicsSpec& spec,
+                            const BenchLog& log, const std::string& where) {
   BenchSetup s;
   s.model = robot.model;
   s.joint = log.joint_index;
@@ -163,7 +161,7 @@ BenchSetup make_bench_setup(const design::Design& d, const BenchLog& log,
   if (s.joint < 0 || s.joint >= s.model.nq()) throw InputError("bench setup: joint " + log.joint + " is not in the design");
   s.actuator = robot.actuators[s.joint];
   if (s.actuator.series_stiffness > 0)
-    throw InputError(d.source_file + ": motor.series_spring: the bench fit models a rigid actuator; a series-elastic "
+    throw InputError(where + ": motor.series_spring: the bench fit models a rigid actuator; a series-elastic "
                      "actuator's rotor is a separate state the log does not measure");
   if (s.model.friction.size() == 0) s.model.friction = Eigen::VectorXd::Zero(s.model.nq());
   s.hold = spec.robot.standing;

@@ -25,9 +25,9 @@
 #include <string>
 #include <vector>
 
-#include "analysis/design/design.hpp"
 #include "analysis/dynamics/actuator.hpp"
 #include "analysis/dynamics/model.hpp"
+#include "analysis/dynamics/motors.hpp"
 #include "analysis/dynamics/simulate.hpp"
 #include "analysis/dynamics/spec.hpp"
 #include "analysis/identify/bench_log.hpp"
@@ -57,12 +57,12 @@ struct BenchSetup {
   std::vector<std::string> notes;    ///< which joints are held where
 };
 
-/// Builds the setup from a design (throws InputError when the design has no robot section)
-/// and the log (which decides the held angles of the logged other joints). `inertials`: the
-/// mass-properties extractor's bodies (as dynamics::build_robot takes them), or nullptr for the
-/// design's robot.bodies fallback values.
-BenchSetup make_bench_setup(const design::Design& design, const BenchLog& log,
-                            const std::vector<dynamics::NamedInertial>* inertials = nullptr);
+/// Builds the setup from the design's robot (model and actuators as the check builds them:
+/// dynamics::build_robot; check/design_inputs.hpp builds it from a Design), its dynamics spec
+/// and the log (which decides the held angles of the logged other joints). `where` (the design
+/// file's name) prefixes messages. Throws InputError for a series-elastic actuator.
+BenchSetup make_bench_setup(const dynamics::BuiltRobot& robot, const dynamics::DynamicsSpec& spec,
+                            const BenchLog& log, const std::string& where);
 
 /// The simulated run at the log's sample times.
 struct BenchRun {

@@ -341,14 +341,12 @@ FitResult fit_bench(const BenchSetup& setup, const BenchLog& log, const std::vec
   return r;
 }
 
-BenchFit fit_bench_log(const design::Design& design, const LogSpec& spec, const FitOptions& options,
-                       const std::vector<dynamics::NamedInertial>* inertials) {
-  if (!design.dynamics)
-    throw InputError(design.source_file + ": the design has no 'robot' section; a bench fit needs the dynamics model");
+BenchFit fit_bench_log(const dynamics::BuiltRobot& robot, const dynamics::DynamicsSpec& dynamics,
+                       const std::string& where, const LogSpec& spec, const FitOptions& options) {
   std::vector<std::string> joints;
-  for (const auto& j : design.dynamics->robot.joints) joints.push_back(j.name);
+  for (const auto& j : dynamics.robot.joints) joints.push_back(j.name);
   BenchFit f{read_bench_log(spec.path, spec.joint, joints), {}, {}};
-  f.setup = make_bench_setup(design, f.log, inertials);
+  f.setup = make_bench_setup(robot, dynamics, f.log, where);
   f.result = fit_bench(f.setup, f.log, spec.parameters, options);
   return f;
 }

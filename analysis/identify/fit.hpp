@@ -88,8 +88,9 @@ struct BenchFit {
   BenchSetup setup;
   FitResult result;
 };
-/// `inertials` as make_bench_setup takes them.
-BenchFit fit_bench_log(const design::Design& design, const LogSpec& spec, const FitOptions& options = {},
-                       const std::vector<dynamics::NamedInertial>* inertials = nullptr);
+/// Reads the log, builds the setup on `robot` (make_bench_setup) and fits; `where` as there.
+/// check/design_inputs.hpp has the same from a Design.
+BenchFit fit_bench_log(const dynamics::BuiltRobot& robot, const dynamics::DynamicsSpec& dynamics,
+                       const std::string& where, const LogSpec& spec, const FitOptions& options = {});
 
 }  // namespace blue::identify

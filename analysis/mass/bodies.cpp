@@ -7,7 +7,6 @@
 #include <set>
 #include <sstream>
 
-#include "analysis/design/design.hpp"
 #include "analysis/design/design_node.hpp"
 #include "core/check_json.hpp"
 #include "core/input_error.hpp"
@@ -375,7 +374,7 @@ const BodyResult* MassResult::find(const std::string& name) const {
 }
 
 MassResult compute_body_mass_properties(const BodiesSpec& spec, const std::string& base_dir,
-                                        const meshes::TriangleMesh* optimized_shin) {
+                                        const meshes::TriangleMesh* optimized_shin, double gravity) {
   MassResult res;
   bool any_shin_part = false;
   for (const auto& body : spec.links) {
@@ -405,7 +404,7 @@ MassResult compute_body_mass_properties(const BodiesSpec& spec, const std::strin
     res.notes.push_back("shin parts use their primitive stand-in (no optimized shin mesh passed)");
   res.notes.push_back("inertia tensors about each body's COM in its link frame, tensor form (Ixy = -integral of x y dm)");
   if (spec.weight_limit) {
-    const double g = 9.81;
+    const double g = gravity;
     // "Shin" wording only for a design with a shin part (optimized_shin: true).
     Check c = make_check("mass.total_weight",
                          any_shin_part ? "Robot weight below the shin design load" : "Robot weight below the design's weight limit",
@@ -418,24 +417,6 @@ MassResult compute_body_mass_properties(const BodiesSpec& spec, const std::strin
     res.checks.push_back(c);
   }
   return res;
-}
-
-MassResult compute_body_mass_properties(const design::Design& design, const meshes::TriangleMesh* optimized_shin) {
-  if (!design.bodies) throw InputError(design.source_file + ": no bodies: section (the parts of each body), needed for mass properties");
-  std::string base_dir;
-  if (!design.source_file.empty() && design.source_file.front() != '<')
-    base_dir = std::filesystem::path(design.source_file).parent_path().string();
-  MassResult r = compute_body_mass_properties(*design.bodies, base_dir, optimized_shin);
-  if (!r.checks.empty()) {  // use the design's gravity
-    Check& c = r.checks.front();
-    Check again = make_check(c.id, c.title, r.total_mass * design.gravity, c.limit, c.unit, c.sense);
-    again.basis = c.basis;
-    again.equation = c.equation;
-    again.inputs = {{"sum(m_body)", r.total_mass, "kg"}, {"g", design.gravity, "m/s^2"},
-                    {c.inputs.size() > 2 ? c.inputs[2].name : std::string("F_shin"), c.limit, "N"}};
-    c = again;
-  }
-  return r;
 }
 
 nlohmann::json to_json(const MassProperties& mp) {

@@ -54,7 +54,6 @@
 
 namespace blue::design {
 class DesignNode;
-struct Design;
 }  // namespace blue::design
 
 namespace blue::mass {
@@ -166,17 +165,14 @@ struct MassResult {
   const BodyResult* find(const std::string& name) const;
 };
 
-/// Computes every body of `design.bodies` (throws InputError if the design has no `bodies:`
-/// section). `optimized_shin`, when given, is the topology optimizer's shin mesh in metres
-/// (in the coordinates its parts' `optimized_pose` expects); it replaces each part flagged
-/// `optimized_shin: true`. Mesh paths are relative to the design file's folder (the current
-/// folder for the embedded design). Throws InputError for unreadable or unusable meshes.
-MassResult compute_body_mass_properties(const design::Design& design,
-                                        const meshes::TriangleMesh* optimized_shin = nullptr);
-
-/// The same from a spec (for tests and other front ends); `base_dir` resolves mesh paths.
+/// Computes every body of `spec` (the design's `bodies:` section; check/design_inputs.hpp
+/// takes it from a Design). `optimized_shin`, when given, is the topology optimizer's shin mesh
+/// in metres (in the coordinates its parts' `optimized_pose` expects); it replaces each part
+/// flagged `optimized_shin: true`. `base_dir` resolves mesh paths (the design file's folder; ""
+/// for the current folder). `gravity` |g| [m/s^2] weighs the robot for `bodies.weight_limit`.
+/// Throws InputError for unreadable or unusable meshes.
 MassResult compute_body_mass_properties(const BodiesSpec& spec, const std::string& base_dir,
-                                        const meshes::TriangleMesh* optimized_shin = nullptr);
+                                        const meshes::TriangleMesh* optimized_shin = nullptr, double gravity = 9.81);
 
 /// Mass properties of one part in its link frame (the building block of the above).
 PartResult compute_part(const PartSpec& part, const BodiesSpec& spec, const std::string& base_dir,

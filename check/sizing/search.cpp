@@ -2,6 +2,7 @@
 // outside, closed-form transmission combinations inside), bounded bookkeeping, confirmation.
 #include "check/sizing/search.hpp"
 
+#include "check/design_inputs.hpp"
 #include "check/input_sources.hpp"
 
 #include <algorithm>
@@ -388,7 +389,7 @@ SearchResult run_search(const design::Design& design, const Space& space, const 
               checks = outer->checks;
             } else {
               const design::Design d = load_candidate(design, overrides_of(choice));
-              belt::TransmissionResult t = belt::run_transmission_checks(d, loads ? &*loads : nullptr);
+              belt::TransmissionResult t = check::run_transmission_checks(d, loads ? &*loads : nullptr);
               checks = other;
               checks.insert(checks.end(), t.checks.begin(), t.checks.end());
             }

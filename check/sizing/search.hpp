@@ -14,7 +14,7 @@
 ///      at the design's own values there.
 ///   3) screening, inner level: each combination of the closed-form variables
 ///      (Reach::transmission: belt widths, shaft diameters, printed parts) re-runs only the
-///      transmission stage's code (belt::run_transmission_checks) on that outer run's loads.
+///      transmission stage's code (check::run_transmission_checks) on that outer run's loads.
 ///      A candidate's checks are the outer run's other checks plus these: the same code and the
 ///      same numbers as `blue check` on it, but for the shin optimization, held fixed.
 ///   3b) per-joint motors (SearchOptions::per_joint): a motor variable per joint group (a

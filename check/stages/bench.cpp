@@ -8,6 +8,7 @@
 
 #include "analysis/identify/bench_tests.hpp"
 #include "analysis/identify/fit.hpp"
+#include "check/design_inputs.hpp"
 #include "check/stages/stage.hpp"
 #include "core/input_error.hpp"
 
@@ -22,7 +23,7 @@ void stage_bench(Context& ctx, StageRecord& rec) {
   for (const identify::BenchTestSpec& spec : d.tests) {
     identify::BenchTestResult t{spec, identify::resolve_log_path(spec, d.source_file), {}};
     try {
-      t.fit = identify::fit_bench_log(d, {t.log_path, spec.joint, spec.parameters}, {}, in ? &*in : nullptr);
+      t.fit = fit_bench_log(d, {t.log_path, spec.joint, spec.parameters}, {}, in ? &*in : nullptr);
     } catch (const InputError& e) {
       throw InputError(spec.where + ".log: " + e.what());
     }

@@ -12,6 +12,7 @@
 
 #include "analysis/dynamics/motors.hpp"
 #include "analysis/identify/bench_tests.hpp"
+#include "check/design_inputs.hpp"
 #include "check/stages/stage.hpp"
 #include "core/format.hpp"
 
@@ -40,7 +41,7 @@ void stage_dynamics(Context& ctx, StageRecord& rec) {
   const auto in = inertials(ctx);
   if (!in) ctx.note(rec.key, "no mass-properties result: the dynamics used the design's fallback inertias");
   std::string reduction_source;
-  const double reduction = dynamics::design_belt_reduction(ctx.design, &reduction_source);
+  const double reduction = design_belt_reduction(ctx.design, &reduction_source);
   ctx.run.robot = dynamics::build_robot(*ctx.design.dynamics, reduction, reduction_source, in ? &*in : nullptr);
   const std::optional<dynamics::DynamicsSpec> fitted = fitted_spec(ctx);
   const dynamics::DynamicsSpec& spec = fitted ? *fitted : *ctx.design.dynamics;

@@ -4,6 +4,7 @@
 //   writes Run::mass
 #include "analysis/mass/bodies.hpp"
 #include "analysis/mass/link_fit.hpp"
+#include "check/design_inputs.hpp"
 #include "check/stages/stage.hpp"
 #include "core/format.hpp"
 
@@ -15,7 +16,7 @@ void stage_mass(Context& ctx, StageRecord& rec) {
   const meshes::TriangleMesh* shin = ctx.results().shin_mesh ? &ctx.results().shin_mesh->mesh : nullptr;
   mass::MassResult m = ctx.options.reuse_mass && ctx.options.reuse && ctx.options.reuse->mass
                            ? *ctx.options.reuse->mass
-                           : mass::compute_body_mass_properties(ctx.design, shin);
+                           : compute_body_mass_properties(ctx.design, shin);
   // The parts must span the links the robot section states (refused otherwise: exit 2).
   if (ctx.design.dynamics)
     for (const std::string& w : mass::check_bodies_fit_links(m, *ctx.design.dynamics)) m.warnings.push_back(w);

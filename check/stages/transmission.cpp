@@ -6,6 +6,7 @@
 //   writes Run::transmission
 #include "analysis/belt/belt_checks.hpp"
 #include "analysis/loads/actuator_loads.hpp"
+#include "check/design_inputs.hpp"
 #include "check/stages/stage.hpp"
 #include "core/format.hpp"
 
@@ -20,7 +21,7 @@ void stage_transmission(Context& ctx, StageRecord& rec) {
     loads = loads::actuator_loads_from(*ctx.results().motors);
   else
     ctx.note(rec.key, "no dynamics result: belts, shafts and printed parts are checked on the design's operating point");
-  belt::TransmissionResult t = belt::run_transmission_checks(ctx.design, loads ? &*loads : nullptr);
+  belt::TransmissionResult t = run_transmission_checks(ctx.design, loads ? &*loads : nullptr);
   if (!ctx.design.transmission->has_operating_table()) rec.title = "Belt stages, requirements, shafts and printed parts";
   add_checks(ctx.results(), rec, t.checks);
   add_notes(ctx, rec.key, t.notes);

@@ -5,7 +5,7 @@ target_link_libraries(bench_isosurface PRIVATE blue::meshes)
 blue_warnings(bench_isosurface)
 # H5: dynamics core benchmark (bench_dynamics [--quick]).
 add_executable(bench_dynamics dynamics/bench_dynamics.cpp)
-target_link_libraries(bench_dynamics PRIVATE blue::analysis)
+target_link_libraries(bench_dynamics PRIVATE blue::analysis blue::check)
 blue_warnings(bench_dynamics)
 # Peer figure for the dynamics core: the same chain in Orocos KDL (bench_kdl [--quick] [--reps N]).
 # Optional: built only when KDL is installed (Debian liborocos-kdl-dev; install-deps BLUE_WITH_PEERS=1).
@@ -14,7 +14,7 @@ if(orocos_kdl_FOUND)
   find_library(BLUE_KDL_LIBRARY NAMES orocos-kdl)
   add_executable(bench_kdl dynamics/bench_kdl.cpp)
   target_include_directories(bench_kdl PRIVATE ${orocos_kdl_INCLUDE_DIRS})
-  target_link_libraries(bench_kdl PRIVATE blue::analysis ${BLUE_KDL_LIBRARY})
+  target_link_libraries(bench_kdl PRIVATE blue::analysis blue::check ${BLUE_KDL_LIBRARY})
   set_target_properties(bench_kdl PROPERTIES EXCLUDE_FROM_ALL ON)
   message(STATUS "bench_kdl: Orocos KDL found (build it with --target bench_kdl)")
 endif()

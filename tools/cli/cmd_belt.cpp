@@ -12,6 +12,7 @@
 #include "core/input_error.hpp"
 #include "tools/cli/cli.hpp"
 #include "tools/cli/quantity_option.hpp"
+#include "check/design_inputs.hpp"
 
 namespace blue::cli {
 namespace {
@@ -258,7 +259,7 @@ void register_table(CLI::App& parent, Cli& cli) {
       "Examples:\n  blue belt table\n  blue belt table my-robot.yaml --json");
   sub->callback([design_path, json, &cli] {
     const design::Design d = load_design_or_embedded(*design_path);
-    const belt::TransmissionResult r = belt::run_belt_checks(d);
+    const belt::TransmissionResult r = check::run_belt_checks(d);
     if (*json) {
       nlohmann::json j = belt::to_json(r)["belt"];
       nlohmann::json checks = nlohmann::json::array();

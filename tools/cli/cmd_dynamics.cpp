@@ -16,6 +16,7 @@
 #include "reports/results.hpp"
 #include "tools/cli/cli.hpp"
 #include "tools/cli/design_option.hpp"
+#include "check/design_inputs.hpp"
 
 namespace blue::cli {
 
@@ -69,7 +70,7 @@ nlohmann::json vector_json(const Eigen::VectorXd& v) {
 std::optional<std::vector<NamedInertial>> extracted_inertials(const design::Design& d, bool fallback, bool quiet) {
   if (fallback || !d.root || !d.root->has("bodies") || !d.dynamics) return std::nullopt;
   progress(quiet, "blue: computing body mass properties (bodies:) for the dynamics model");
-  const mass::MassResult m = mass::compute_body_mass_properties(d);
+  const mass::MassResult m = check::compute_body_mass_properties(d);
   return dynamics::inertials_from(m, *d.dynamics);
 }
 
@@ -82,16 +83,16 @@ struct ExportedRobot {
 };
 ExportedRobot exported_robot(const design::Design& d, bool fallback, bool quiet) {
   ExportedRobot r;
-  if (!d.dynamics) dynamics::build_robot(d);  // throws: the design has no 'robot' section
+  if (!d.dynamics) check::build_robot(d);  // throws: the design has no 'robot' section
   if (fallback || !d.root || !d.root->has("bodies") || !d.dynamics) {
-    r.built = dynamics::build_robot(d);
+    r.built = check::build_robot(d);
     r.extras = dynamics::robot_extras(r.built, *d.dynamics);
     return r;
   }
   progress(quiet, "blue: computing body mass properties (bodies:) for the robot file");
-  const mass::MassResult m = mass::compute_body_mass_properties(d);
+  const mass::MassResult m = check::compute_body_mass_properties(d);
   const std::vector<NamedInertial> in = dynamics::inertials_from(m, *d.dynamics);
-  r.built = dynamics::build_robot(d, &in);
+  r.built = check::build_robot(d, &in);
   r.extras = dynamics::robot_extras(r.built, *d.dynamics, &m);
   return r;
 }
@@ -227,7 +228,7 @@ void register_dynamics(CLI::App& app, Cli& cli) {
       if (q->empty()) throw InputError("--q is required: the joint angles in q order (or a subcommand: motion)");
       const design::Design d = load_design_with_overrides(*design, *sets);
       const auto inertials = extracted_inertials(d, *fallback, *quiet);
-      const dynamics::BuiltRobot b = dynamics::build_robot(d, inertials ? &*inertials : nullptr);
+      const dynamics::BuiltRobot b = check::build_robot(d, inertials ? &*inertials : nullptr);
       const dynamics::Model& m = b.model;
       const int n = m.nq();
       const Eigen::VectorXd qv = parse_vector("--q", *q, units::dim::angle, n);
@@ -306,7 +307,7 @@ void register_dynamics(CLI::App& app, Cli& cli) {
       const design::Design d = load_design_with_overrides(*design, *sets);
       const auto inertials = extracted_inertials(d, *fallback, *quiet);
       progress(*quiet, "blue: simulating the trajectories and the zero-input experiment");
-      const dynamics::MotorVerdict v = dynamics::run_motor_verdict(d, inertials ? &*inertials : nullptr);
+      const dynamics::MotorVerdict v = check::run_motor_verdict(d, inertials ? &*inertials : nullptr);
       if (*json) {
         nlohmann::json j;
         j["motors"] = dynamics::to_json(v, *points);

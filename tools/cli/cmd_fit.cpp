@@ -15,13 +15,14 @@
 #include "core/output_folder.hpp"
 #include "analysis/dynamics/motors.hpp"
 #include "analysis/identify/fit.hpp"
-#include "analysis/identify/fitted_design.hpp"
+#include "check/fitted_design.hpp"
 #include "core/input_error.hpp"
 #include "analysis/mass/bodies.hpp"
 #include "analysis/identify/bench_tests.hpp"
 #include "reports/fit_figure.hpp"
 #include "tools/cli/cli.hpp"
 #include "tools/cli/design_option.hpp"
+#include "check/design_inputs.hpp"
 
 namespace blue::cli {
 namespace {
@@ -140,15 +141,15 @@ void register_fit(CLI::App& app, Cli& cli) {
     std::optional<std::vector<dynamics::NamedInertial>> inertials;
     if (!*fallback && d.root && d.root->has("bodies") && d.dynamics) {
       progress(*quiet, "blue fit: computing body mass properties (bodies:) for the dynamics model");
-      inertials = dynamics::inertials_from(mass::compute_body_mass_properties(d), *d.dynamics);
+      inertials = dynamics::inertials_from(check::compute_body_mass_properties(d), *d.dynamics);
     }
     progress(*quiet, "blue fit: reading " + *log + " and simulating the bench test" +
                          (spec.parameters.empty() ? "" : " (fitting " + *fit + ")"));
-    const id::BenchFit f = id::fit_bench_log(d, spec, {}, inertials ? &*inertials : nullptr);
+    const id::BenchFit f = check::fit_bench_log(d, spec, {}, inertials ? &*inertials : nullptr);
     std::string fitted_path;
     if (folder) {
       namespace fs = std::filesystem;
-      const std::string text = id::fitted_design_text(d.text, d.source_file, f.result,
+      const std::string text = check::fitted_design_text(d.text, d.source_file, f.result,
                                                       fs::path(*log).filename().string(), today_utc());
       fitted_path = (fs::path(*out) / "fitted.yaml").string();  // the name it has once swapped in
       const fs::path dir = folder->staging();

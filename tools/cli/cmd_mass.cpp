@@ -13,6 +13,7 @@
 #include "analysis/mass/mesh_part.hpp"
 #include "meshes/io/read_mesh.hpp"
 #include "tools/cli/cli.hpp"
+#include "check/design_inputs.hpp"
 
 namespace blue::cli {
 namespace {
@@ -89,7 +90,7 @@ void print_inertia(const Eigen::Matrix3d& I, const std::string& indent) {
 int run_bodies(const MassArgs& a, Cli& cli) {
   const design::Design d = load_design_or_embedded(a.design);
   progress(a.quiet, "mass: bodies of " + d.source_file);
-  const mass::MassResult r = mass::compute_body_mass_properties(d);
+  const mass::MassResult r = check::compute_body_mass_properties(d);
   if (a.json) {
     print_json(mass::to_json(r));
   } else {

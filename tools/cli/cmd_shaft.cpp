@@ -13,6 +13,7 @@
 #include "analysis/shaft/marin.hpp"
 #include "tools/cli/cli.hpp"
 #include "tools/cli/quantity_option.hpp"
+#include "check/design_inputs.hpp"
 
 namespace blue::cli {
 namespace {
@@ -230,7 +231,7 @@ void register_shaft_check(CLI::App& parent, Cli& cli) {
       "Examples:\n  blue shaft check\n  blue shaft check my-robot.yaml --json");
   sub->callback([design_path, json, &cli] {
     const design::Design d = load_design_or_embedded(*design_path);
-    const belt::TransmissionResult r = belt::run_transmission_checks(d);
+    const belt::TransmissionResult r = check::run_transmission_checks(d);
     std::vector<Check> checks;
     for (const auto* s : {&r.transmission_shaft, &r.internal_shaft})
       if (*s) checks.insert(checks.end(), (*s)->checks.begin(), (*s)->checks.end());

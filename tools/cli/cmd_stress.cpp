@@ -13,6 +13,7 @@
 #include "analysis/stress/printed_parts.hpp"
 #include "tools/cli/cli.hpp"
 #include "tools/cli/quantity_option.hpp"
+#include "check/design_inputs.hpp"
 
 namespace blue::cli {
 namespace {
@@ -23,7 +24,7 @@ void run_design(const std::string& path, bool json, Cli& cli) {
   // The motor-support demand comes from the belt stage, so run the belt stage when present.
   stress::PrintedPartsResult r;
   if (d.transmission) {
-    r = *belt::run_transmission_checks(d).printed_parts;
+    r = *check::run_transmission_checks(d).printed_parts;
   } else {
     r = stress::run_printed_part_checks(*d.printed_parts, {});
   }

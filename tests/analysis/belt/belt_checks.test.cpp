@@ -6,6 +6,7 @@
 #include "analysis/belt/belt_checks.hpp"
 #include "analysis/design/design.hpp"
 #include "core/input_error.hpp"
+#include "check/design_inputs.hpp"
 
 using namespace blue;
 using Catch::Matchers::WithinAbs;
@@ -28,7 +29,7 @@ std::string replace(std::string s, const std::string& a, const std::string& b) {
 TEST_CASE("belt_checks: the embedded BLUE design gives every check id the pipeline needs",
           "[analysis][belt][paper]") {
   const auto d = design::load_embedded_design();
-  const auto r = belt::run_transmission_checks(d);
+  const auto r = blue::check::run_transmission_checks(d);
   std::set<std::string> ids;
   for (const auto& c : r.checks) ids.insert(c.id);
   for (const char* id : {"base.allowable_force", "femur.allowable_force", "internal_shaft.torque_capacity",
@@ -51,7 +52,7 @@ TEST_CASE("belt_checks: the embedded BLUE design gives every check id the pipeli
 
 TEST_CASE("belt_checks: requirements: 47.6 rpm is the fastest output, and 2 N*m at 70 rpm needs 14.66 W > 8 W x 0.98^2",
           "[analysis][belt][paper]") {
-  const auto r = belt::run_belt_checks(design::load_embedded_design());
+  const auto r = blue::check::run_belt_checks(design::load_embedded_design());
   const Check& sp = find(r.checks, "requirement.output_speed");
   CHECK_THAT(sp.value, WithinRel(121.0 * 63.0 / 160.0, 1e-12));  // 47.64 rpm
   CHECK(sp.verdict == Verdict::fail);
@@ -68,7 +69,7 @@ TEST_CASE("belt_checks: requirements: 47.6 rpm is the fastest output, and 2 N*m 
 
 TEST_CASE("belt_checks: stage-1 tension at the 29 rpm row is 1.1 Te with Te = 2 x 8 W/(29 rpm) / d(15T)",
           "[analysis][belt][closed-form]") {
-  const auto r = belt::run_belt_checks(design::load_embedded_design());
+  const auto r = blue::check::run_belt_checks(design::load_embedded_design());
   const double d1 = 15 * 5.08e-3 / M_PI;
   const double te = 2 * (8.0 / (29 * 2 * M_PI / 60)) / d1;
   const Check& t = find(r.checks, "belt.stage1.tension");
@@ -105,7 +106,7 @@ TEST_CASE("belt_checks: a stage's own rating replaces the pitch's, with its sour
   const std::string text = design::embedded_design_text();
   const std::string t = replace(text, "belt_width: 9.525 mm      # assumed: 3/8",
                                 "rating: 5 N/mm\n      rating_source: maker X, table Y, 2024\n      belt_width: 9.525 mm      # assumed: 3/8");
-  const auto r = belt::run_belt_checks(design::load_design_text(t, "rated.yaml"));
+  const auto r = blue::check::run_belt_checks(design::load_design_text(t, "rated.yaml"));
   const Check& c = find(r.checks, "belt.stage1.tension");
   CHECK_THAT(c.limit, WithinRel(5e3 * 9.525e-3, 1e-12));
   CHECK_THAT(c.basis, Catch::Contains("maker X, table Y, 2024") && Catch::Contains("rated.yaml:"));

@@ -14,7 +14,7 @@ blue_add_test(NAME test_dynamics
     mirror.test.cpp
     impact.test.cpp
     brushless.test.cpp
-  LIBS blue::analysis)
+  LIBS blue::analysis blue::check)
 
 # The MJCF export checked by MuJoCo itself (Debian libmujoco-dev, tools/install-deps.sh). Without
 # MuJoCo the tests print "BLUE_TEST_SKIPPED: ..." and CTest reports them as skipped, not passed.
@@ -22,7 +22,7 @@ find_path(BLUE_MUJOCO_INCLUDE_DIR mujoco/mujoco.h)
 find_library(BLUE_MUJOCO_LIBRARY mujoco)
 blue_add_test(NAME test_dynamics_mujoco
   SOURCES mujoco.test.cpp
-  LIBS blue::analysis
+  LIBS blue::analysis blue::check
   PROPERTIES SKIP_REGULAR_EXPRESSION "BLUE_TEST_SKIPPED:")
 if(BLUE_MUJOCO_INCLUDE_DIR AND BLUE_MUJOCO_LIBRARY)
   message(STATUS "MuJoCo: ${BLUE_MUJOCO_LIBRARY} (the MJCF export is checked against it)")

@@ -12,6 +12,7 @@
 #include "analysis/dynamics/rnea.hpp"
 #include "analysis/dynamics/urdf.hpp"
 #include "core/input_error.hpp"
+#include "check/design_inputs.hpp"
 
 using Catch::Matchers::WithinAbs;
 using Catch::Matchers::WithinRel;
@@ -21,7 +22,7 @@ using namespace blue::dynamics;
 namespace {
 const double kDeg = M_PI / 180;
 
-BuiltRobot blue_robot() { return build_robot(design::load_embedded_design()); }
+BuiltRobot blue_robot() { return blue::check::build_robot(design::load_embedded_design()); }
 
 // The embedded design with one line replaced (exact substring), for bad-input tests.
 std::string edited(const std::string& from, const std::string& to) {
@@ -89,7 +90,7 @@ TEST_CASE("blue robot: gravity torques in two postures match a hand calculation"
 TEST_CASE("blue robot: the belt reduction comes from the tooth counts", "[analysis][dynamics][paper]") {
   // Paper table: ω_axle/ω_int = 0.75 and ω_out/ω_axle = 0.525 (rows 2-10): 4/3 · 40/21 = 160/63.
   std::string source;
-  const double r = design_belt_reduction(design::load_embedded_design(), &source);
+  const double r = blue::check::design_belt_reduction(design::load_embedded_design(), &source);
   CHECK_THAT(r, WithinRel(160.0 / 63.0, 1e-12));
   CHECK(!source.empty());
 }
@@ -108,7 +109,7 @@ TEST_CASE("blue robot: bad design input is an InputError naming the field", "[an
     const std::string t = edited("B: {mass: 0.05 kg, com: [0.02 m, 0 m, 0 m],    inertia: {ixx: 1.333e-5 kg*m^2",
                                  "B: {mass: 0.05 kg, com: [0.02 m, 0 m, 0 m],    inertia: {ixx: 0 kg*m^2");
     const design::Design d = design::load_design_text(t, "bad.yaml");
-    CHECK_THROWS_WITH(build_robot(d), Catch::Contains("body B.inertia") && Catch::Contains("positive definite"));
+    CHECK_THROWS_WITH(blue::check::build_robot(d), Catch::Contains("body B.inertia") && Catch::Contains("positive definite"));
   }
   SECTION("trajectory names an unknown joint") {
     const std::string t = edited("l_hip_flexion: {amplitude: 30 deg, period: 2 s}", "l_hip_flex: {amplitude: 30 deg, period: 2 s}");
@@ -123,16 +124,16 @@ TEST_CASE("blue robot: bad design input is an InputError naming the field", "[an
     const design::Design d = design::load_embedded_design();
     std::vector<NamedInertial> in = d.dynamics->robot.bodies;
     std::swap(in[0], in[1]);
-    CHECK_THROWS_WITH(build_robot(d, &in), Catch::Contains("body inertials are in the order B A C D E F") &&
+    CHECK_THROWS_WITH(blue::check::build_robot(d, &in), Catch::Contains("body inertials are in the order B A C D E F") &&
                                                Catch::Contains("expected A B C D E F"));
   }
   SECTION("extracted inertials override the fallback") {
     const design::Design d = design::load_embedded_design();
     std::vector<NamedInertial> in = d.dynamics->robot.bodies;
     in[2].inertial.mass = 1.5;
-    CHECK_THAT(build_robot(d, &in).model.body[2].mass, WithinRel(1.5, 1e-15));
+    CHECK_THAT(blue::check::build_robot(d, &in).model.body[2].mass, WithinRel(1.5, 1e-15));
     in[2].inertial.mass = -1.0;
-    CHECK_THROWS_WITH(build_robot(d, &in), Catch::Contains("body C.mass"));
+    CHECK_THROWS_WITH(blue::check::build_robot(d, &in), Catch::Contains("body C.mass"));
   }
 }
 
@@ -186,7 +187,7 @@ TEST_CASE("motors: the verdict has every check per joint with finite values and 
   const design::Design d = design::load_embedded_design();
   VerdictOptions opt;
   opt.record_every = 5;
-  const MotorVerdict v = run_motor_verdict(d, nullptr, opt);
+  const MotorVerdict v = blue::check::run_motor_verdict(d, nullptr, opt);
   CHECK_THAT(v.gains.kp, WithinRel(320.0, 1e-15));
   CHECK_THAT(v.gains.kd, WithinRel(48.0, 1e-15));
   const std::vector<std::string> quantities = {"peak_torque", "rms_torque", "peak_speed", "envelope",
@@ -217,7 +218,7 @@ TEST_CASE("motors: the verdict has every check per joint with finite values and 
 TEST_CASE("motors: a joint may have its own motor (robot.joints[i].motor), the others keep the motor section's",
           "[analysis][dynamics][design]") {
   const design::Design d = design::load_embedded_design({{"robot.joints.r_hip_abduction.motor", "pololu_37d_12v_131"}});
-  const BuiltRobot b = build_robot(d);
+  const BuiltRobot b = blue::check::build_robot(d);
   const auto& joints = d.dynamics->robot.joints;
   const auto at = std::find_if(joints.begin(), joints.end(), [](const JointSpec& j) { return j.name == "r_hip_abduction"; });
   REQUIRE(at != joints.end());

@@ -14,6 +14,7 @@
 #include "analysis/dynamics/simulate.hpp"
 #include "core/input_error.hpp"
 #include "core/units.hpp"
+#include "check/design_inputs.hpp"
 
 using Catch::Matchers::Contains;
 using Catch::Matchers::WithinAbs;
@@ -56,7 +57,7 @@ TEST_CASE("brushless: 300 rpm/V on a 24 V FOC bus through 9:1 gives a joint no-l
   // Hobby-motor KV convention: no-load speed = KV x V_bus = 300 x 24 = 7200 rpm = 753.98 rad/s at
   // the motor, 753.98 / 9 = 83.776 rad/s at the joint (no inverter drop stated).
   const design::Design d = design::load_design_file(kExample);
-  const BuiltRobot b = build_robot(d);
+  const BuiltRobot b = blue::check::build_robot(d);
   REQUIRE(b.actuators.size() == 6);
   for (const Actuator& a : b.actuators) {
     CHECK(a.motor.type == "bldc");
@@ -71,7 +72,7 @@ TEST_CASE("brushless: 300 rpm/V on a 24 V FOC bus through 9:1 gives a joint no-l
   SECTION("a stated inverter drop lowers it by drop / (ke N)") {
     const std::string t = edited("  continuous_current: 12 A          # assumed: the inverter's continuous rating",
                                  "  continuous_current: 12 A\n  voltage_drop: 0.5 V");
-    const BuiltRobot b2 = build_robot(design::load_design_text(t, "drop.yaml"));
+    const BuiltRobot b2 = blue::check::build_robot(design::load_design_text(t, "drop.yaml"));
     CHECK_THAT(no_load_joint_speed(b2.actuators[0]), WithinRel(23.5 * 10.0 * M_PI / 9.0, 1e-12));
   }
 }
@@ -105,7 +106,7 @@ TEST_CASE("brushless: the example's continuous torque comes from the thermal mod
   // Line-to-line 0.2 ohm = 0.1 ohm per phase (wye); the thermal model above gives 9.6037 A,
   // below the inverter's 12 A; joint torque = eta N kt I = 0.98^2 x 9 x 0.0276 x 9.6037.
   const design::Design d = design::load_design_file(kExample);
-  const BuiltRobot b = build_robot(d);
+  const BuiltRobot b = blue::check::build_robot(d);
   const Actuator& a = b.actuators[0];
   REQUIRE(a.motor.thermal);
   CHECK(a.motor.continuous_current_basis == "thermal model");
@@ -161,7 +162,7 @@ TEST_CASE("joint PD with inverse-dynamics feed-forward tracks a reference the ac
   // With an exact feed-forward (the same model) and a start on the reference, the error stays
   // at the integrator's level; the PD only rejects what the zero-order hold leaves.
   const design::Design d = design::load_design_file(kExample);
-  const BuiltRobot b = build_robot(d);
+  const BuiltRobot b = blue::check::build_robot(d);
   const DynamicsSpec& spec = *d.dynamics;
   REQUIRE(spec.control.type == "joint_pd");
   TrajectorySpec slow;
@@ -191,7 +192,7 @@ TEST_CASE("brushless: the motor JSON names the thermal model, the joint no-load 
   o.run_zero_input = false;
   o.both_stances = false;
   o.record_every = 50;
-  const MotorVerdict v = run_motor_verdict(d, nullptr, o);
+  const MotorVerdict v = blue::check::run_motor_verdict(d, nullptr, o);
   const nlohmann::json j = to_json(v, 20);
   CHECK(j["controller"] == "joint_pd");
   CHECK(!j.contains("poles_rad_s"));
@@ -217,7 +218,7 @@ TEST_CASE("brushless: --set turns the embedded design's gear motor and L298N int
                         "driver.supply_voltage=24V", "driver.current_limit=12A", "driver.continuous_current=12A"})
     o.push_back(design::parse_override(s));
   const design::Design d = design::load_embedded_design(o);
-  const BuiltRobot b = build_robot(d);
+  const BuiltRobot b = blue::check::build_robot(d);
   CHECK(b.actuators[0].motor.type == "bldc");
   CHECK(b.actuators[0].driver.name == "FOC test inverter");
   CHECK_THAT(no_load_joint_speed(b.actuators[0]), WithinRel(240.0 * M_PI * 63.0 / 160.0, 1e-12));

@@ -14,6 +14,7 @@
 #include "analysis/dynamics/rnea.hpp"
 #include "core/input_error.hpp"
 #include "tests/analysis/dynamics/fixtures.hpp"
+#include "check/design_inputs.hpp"
 
 using Catch::Matchers::WithinRel;
 using namespace blue::dynamics;
@@ -87,7 +88,7 @@ TEST_CASE("crba: the run-time-bounds kernel agrees with compute_dcg to 1e-12 (7 
 }
 
 TEST_CASE("crba: the BLUE design's model agrees with compute_dcg to 1e-12", "[analysis][dynamics][cross-check]") {
-  const BuiltRobot b = build_robot(blue::design::load_embedded_design());
+  const BuiltRobot b = blue::check::build_robot(blue::design::load_embedded_design());
   compare_with_christoffel(b.model, 31, 50);
 }
 

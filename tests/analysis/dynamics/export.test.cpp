@@ -12,6 +12,7 @@
 #include "analysis/dynamics/urdf.hpp"
 #include "core/input_error.hpp"
 #include "analysis/mass/bodies.hpp"
+#include "check/design_inputs.hpp"
 
 using Catch::Matchers::WithinAbs;
 using Catch::Matchers::WithinRel;
@@ -30,9 +31,9 @@ struct Exported {
 Exported blue_exported() {
   const design::Design d = design::load_embedded_design();
   Exported e;
-  e.mass = mass::compute_body_mass_properties(d);
+  e.mass = blue::check::compute_body_mass_properties(d);
   const std::vector<NamedInertial> in = inertials_from(e.mass, *d.dynamics);
-  e.robot = build_robot(d, &in);
+  e.robot = blue::check::build_robot(d, &in);
   e.extras = robot_extras(e.robot, *d.dynamics, &e.mass);
   return e;
 }

@@ -11,6 +11,7 @@
 #include "analysis/dynamics/chain_tree.hpp"
 #include "analysis/dynamics/motors.hpp"
 #include "analysis/dynamics/tree_algorithms.hpp"
+#include "check/design_inputs.hpp"
 
 using namespace blue;
 using namespace blue::dynamics;
@@ -63,7 +64,7 @@ double mirror_error(const Model& chain, const std::vector<MirrorSpec::Pair>& pai
 TEST_CASE("mirror: BLUE's stated pairs and signs map each configuration onto its mirror image (feet to 1e-12 m)",
           "[analysis][dynamics][mirror][closed-form]") {
   const design::Design d = design::load_embedded_design();
-  const BuiltRobot b = build_robot(d);
+  const BuiltRobot b = blue::check::build_robot(d);
   const MirrorSpec& m = d.dynamics->mirror;
   REQUIRE(m.enabled);
   REQUIRE(m.pairs.size() == 3);
@@ -81,7 +82,7 @@ TEST_CASE("mirror: BLUE's stated pairs and signs map each configuration onto its
 TEST_CASE("mirror: examples/mini-biped.yaml's stated pairs map its configurations onto their reflections",
           "[analysis][dynamics][mirror][closed-form]") {
   const design::Design d = design::load_design_file(std::string(BLUE_SOURCE_DIR) + "/examples/mini-biped.yaml");
-  const BuiltRobot b = build_robot(d);
+  const BuiltRobot b = blue::check::build_robot(d);
   REQUIRE(d.dynamics->mirror.enabled);
   CHECK(mirror_error(b.model, d.dynamics->mirror.pairs, 2u) <= 1e-12);
 }
@@ -102,7 +103,7 @@ TEST_CASE("mirror: without a stated map (or with enabled: false) the motor verdi
     const design::Design d = design::load_design_text(text, "blue.yaml");
     VerdictOptions o;
     o.run_zero_input = false;
-    const MotorVerdict v = run_motor_verdict(d, nullptr, o);
+    const MotorVerdict v = blue::check::run_motor_verdict(d, nullptr, o);
     INFO("edit '" << edit << "'");
     CHECK(v.mirrored_runs.empty());
     for (int k : v.counterpart) CHECK(k == -1);

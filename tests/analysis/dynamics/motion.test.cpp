@@ -18,6 +18,7 @@
 #include "analysis/dynamics/urdf.hpp"
 #include "core/input_error.hpp"
 #include "analysis/mass/bodies.hpp"
+#include "check/design_inputs.hpp"
 
 using namespace blue;
 using namespace blue::dynamics;
@@ -34,9 +35,9 @@ const Blue& blue_robot() {
   static const Blue b = [] {
     Blue out;
     out.design = design::load_embedded_design();
-    const mass::MassResult m = mass::compute_body_mass_properties(out.design);
+    const mass::MassResult m = blue::check::compute_body_mass_properties(out.design);
     const std::vector<NamedInertial> in = inertials_from(m, *out.design.dynamics);
-    out.built = build_robot(out.design, &in);
+    out.built = blue::check::build_robot(out.design, &in);
     const RobotExtras extras = robot_extras(out.built, *out.design.dynamics, &m);
     out.standing = build_standing_robot(*out.design.dynamics, out.built.model, extras.base_inertial);
     out.mass_stage_total = m.total_mass;

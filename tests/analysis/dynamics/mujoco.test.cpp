@@ -20,6 +20,7 @@
 #include "analysis/dynamics/rnea.hpp"
 #include "analysis/mass/bodies.hpp"
 #include "fixtures.hpp"
+#include "check/design_inputs.hpp"
 
 #ifdef BLUE_HAVE_MUJOCO
 #include <mujoco/mujoco.h>
@@ -126,10 +127,10 @@ struct BlueExport {
 };
 BlueExport blue_export() {
   const design::Design d = design::load_embedded_design();
-  const mass::MassResult m = mass::compute_body_mass_properties(d);
+  const mass::MassResult m = blue::check::compute_body_mass_properties(d);
   const std::vector<NamedInertial> in = inertials_from(m, *d.dynamics);
   BlueExport e;
-  e.robot = build_robot(d, &in);
+  e.robot = blue::check::build_robot(d, &in);
   e.extras = robot_extras(e.robot, *d.dynamics, &m);
   e.mass_stage_total = m.total_mass;
   return e;

@@ -6,6 +6,7 @@
 
 #include "analysis/design/design.hpp"
 #include "analysis/dynamics/motors.hpp"
+#include "check/design_inputs.hpp"
 
 using namespace blue;
 
@@ -25,7 +26,7 @@ TEST_CASE("both stances: BLUE's left/right pairs and their signs follow from the
   const design::Design d = design::load_embedded_design();
   dynamics::VerdictOptions o;
   o.run_zero_input = false;
-  const dynamics::MotorVerdict v = dynamics::run_motor_verdict(d, nullptr, o);
+  const dynamics::MotorVerdict v = blue::check::run_motor_verdict(d, nullptr, o);
   // blue.yaml: r_knee [0, 120] deg and l_knee [-120, 0] deg are mirror images (sign -1); the
   // abduction ranges are equal, [-45, 45] deg (sign +1: "θ3 > 0 abducts the right hip, θ4 > 0 the left").
   CHECK(v.counterpart[joint(v, "r_knee")] == joint(v, "l_knee"));
@@ -50,8 +51,8 @@ TEST_CASE("both stances: the standing posture is mirror-symmetric, so each abduc
   dynamics::VerdictOptions both, one;
   both.run_zero_input = one.run_zero_input = false;
   one.both_stances = false;
-  const dynamics::MotorVerdict vb = dynamics::run_motor_verdict(d, nullptr, both);
-  const dynamics::MotorVerdict v1 = dynamics::run_motor_verdict(d, nullptr, one);
+  const dynamics::MotorVerdict vb = blue::check::run_motor_verdict(d, nullptr, both);
+  const dynamics::MotorVerdict v1 = blue::check::run_motor_verdict(d, nullptr, one);
   // Right foot fixed only: the left abduction motor holds almost nothing (it carries the swing leg).
   CHECK(check(v1, "motor.l_hip_abduction.static_hold").value < 0.25 * check(v1, "motor.r_hip_abduction.static_hold").value);
   CHECK(v1.mirrored_runs.empty());

@@ -18,6 +18,7 @@
 #include "tests/analysis/identify/synthetic_log.hpp"
 #include "reports/results.hpp"
 #include "check/pipeline.hpp"
+#include "check/design_inputs.hpp"
 
 using Catch::Matchers::Contains;
 using Catch::Matchers::WithinRel;
@@ -94,7 +95,7 @@ TEST_CASE("blue check with a tests: log overlays it, fits it and re-runs the mot
   identify::BenchLog stub;
   stub.joint = "l_hip_flexion";
   stub.joint_index = 4;
-  const identify::BenchSetup s = identify::make_bench_setup(base, stub, &inertials);
+  const identify::BenchSetup s = blue::check::make_bench_setup(base, stub, &inertials);
   identify::JointParameters truth = s.design;
   truth.damping = 0.08;
   truth.friction = 0.06;

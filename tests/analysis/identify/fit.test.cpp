@@ -13,6 +13,7 @@
 #include "analysis/identify/fit.hpp"
 #include "core/input_error.hpp"
 #include "tests/analysis/identify/synthetic_log.hpp"
+#include "check/design_inputs.hpp"
 
 using Catch::Matchers::Contains;
 using Catch::Matchers::WithinAbs;
@@ -36,7 +37,7 @@ BenchSetup hip_setup() {
   BenchLog log;
   log.joint = "l_hip_flexion";
   log.joint_index = 4;
-  return make_bench_setup(blue_design(), log);
+  return blue::check::make_bench_setup(blue_design(), log);
 }
 BenchLog parse(const std::string& csv) {
   std::istringstream in(csv);
@@ -65,7 +66,7 @@ TEST_CASE("bench_test: the closed-loop bench run reproduces the robot simulator 
   // simulate() the saturated hip disturbs the other joints by ~0.1 deg (the bench holds them),
   // and the bench takes the reference's derivatives from its 200 Hz samples.
   const design::Design& d = blue_design();
-  const dynamics::BuiltRobot b = dynamics::build_robot(d);
+  const dynamics::BuiltRobot b = blue::check::build_robot(d);
   const dynamics::DynamicsSpec& spec = *d.dynamics;
   dynamics::TrajectorySpec sweep;
   sweep.name = "fast_hip_sweep";
@@ -92,7 +93,7 @@ TEST_CASE("bench_test: the closed-loop bench run reproduces the robot simulator 
   csv.precision(12);
   for (long k = 0; k < r.t.size(); k += 5) csv << r.t[k] << ',' << r.q(k, 4) * kDeg << ',' << r.q_ref(k, 4) * kDeg << '\n';
   const BenchLog log = parse(csv.str());
-  const BenchSetup s = make_bench_setup(d, log);
+  const BenchSetup s = blue::check::make_bench_setup(d, log);
   const FitResult f = fit_bench(s, log, {});
   std::cout << "[bench vs simulate] q difference rms " << f.rms_before * kDeg << " max " << f.max_before * kDeg
             << " deg; tracking error max " << f.tracking_max_measured * kDeg << " (simulate) vs "

@@ -14,6 +14,7 @@
 #include "analysis/identify/fit.hpp"
 #include "tests/analysis/identify/synthetic_log.hpp"
 #include "tools/cli/cli.hpp"
+#include "check/design_inputs.hpp"
 
 using Catch::Matchers::Contains;
 using Catch::Matchers::WithinRel;
@@ -49,7 +50,7 @@ TEST_CASE("blue fit --json: recovers damping and friction of a synthetic hip log
   identify::BenchLog stub;
   stub.joint = "l_hip_flexion";
   stub.joint_index = 4;
-  const identify::BenchSetup s = identify::make_bench_setup(d, stub);
+  const identify::BenchSetup s = blue::check::make_bench_setup(d, stub);
   identify::JointParameters truth = s.design;
   truth.damping = 0.08;
   truth.friction = 0.06;
@@ -113,7 +114,7 @@ TEST_CASE("blue fit: write the synthetic hip log of the README example to ./hip.
   identify::BenchLog stub;
   stub.joint = "l_hip_flexion";
   stub.joint_index = 4;
-  const identify::BenchSetup s = identify::make_bench_setup(d, stub);
+  const identify::BenchSetup s = blue::check::make_bench_setup(d, stub);
   identify::JointParameters truth = s.design;
   truth.damping = 0.08;
   truth.friction = 0.06;

@@ -11,13 +11,14 @@
 #include "analysis/dynamics/rnea.hpp"
 #include "core/input_error.hpp"
 #include "analysis/loads/stance_loads.hpp"
+#include "check/design_inputs.hpp"
 
 using namespace blue;
 
 namespace {
 
 dynamics::Model blue_model_without_armature() {
-  dynamics::Model m = dynamics::build_robot(design::load_embedded_design()).model;
+  dynamics::Model m = blue::check::build_robot(design::load_embedded_design()).model;
   m.armature.setZero();  // the rotors' reaction is not part of the base wrench (stance_loads.hpp)
   return m;
 }

@@ -11,6 +11,7 @@
 #include "core/input_error.hpp"
 #include "analysis/mass/bodies.hpp"
 #include "meshes/primitives/primitives.hpp"
+#include "check/design_inputs.hpp"
 
 using Catch::Matchers::Contains;
 using Catch::Matchers::WithinAbs;
@@ -33,7 +34,7 @@ TEST_CASE("bodies: two point masses at +-x give Iyy = Izz = 2 m x^2 about the ce
       "bodies:\n  links:\n    - name: A\n      frame: 1\n      parts:\n"
       "        - {name: p1, purchased: {mass: 0.5 kg, shape: point}, pose: {xyz: [-100 mm, 0 mm, 0 mm]}}\n"
       "        - {name: p2, purchased: {mass: 0.5 kg, shape: point}, pose: {xyz: [100 mm, 0 mm, 0 mm]}}\n");
-  const MassResult r = compute_body_mass_properties(d);
+  const MassResult r = blue::check::compute_body_mass_properties(d);
   REQUIRE(r.bodies.size() == 1);
   const BodyResult& b = r.bodies[0];
   CHECK_THAT(b.mp.mass, WithinRel(1.0, 1e-15));
@@ -48,7 +49,7 @@ TEST_CASE("bodies: a rotated purchased cylinder's inertia is expressed in the li
       "bodies:\n  links:\n    - name: B\n      frame: 2\n      parts:\n"
       "        - {name: shaft, purchased: {mass: 0.1 kg, shape: cylinder, diameter: 20 mm, length: 100 mm}, "
       "pose: {xyz: [40 mm, 0 mm, 0 mm], rpy: [90 deg, 0 deg, 0 deg]}}\n");
-  const MassResult r = compute_body_mass_properties(d);  // keep the result alive: b refers into it
+  const MassResult r = blue::check::compute_body_mass_properties(d);  // keep the result alive: b refers into it
   const BodyResult& b = r.bodies.at(0);
   CHECK_THAT(b.mp.inertia_com(1, 1), WithinRel(0.1 * 0.01 * 0.01 / 2, 1e-12));
   CHECK_THAT(b.mp.inertia_com(0, 0), WithinRel(0.1 * (3 * 1e-4 + 0.01) / 12, 1e-12));
@@ -59,7 +60,7 @@ TEST_CASE("bodies: a PLA box at 90 % infill weighs rho x 0.9 x V (PLA 1.24 g/cm^
   const auto d = load(
       "bodies:\n  defaults: {material: pla, infill: 90 %}\n  links:\n    - name: A\n      frame: 1\n      parts:\n"
       "        - {name: plate, solid: {shape: box, size: [100 mm, 50 mm, 10 mm]}, measured_mass: 60 g}\n");
-  const MassResult r = compute_body_mass_properties(d);
+  const MassResult r = blue::check::compute_body_mass_properties(d);
   const PartResult& p = r.bodies.at(0).parts.at(0);
   const double rho = d.materials.at("pla").density;
   CHECK_THAT(rho, WithinRel(1240, 1e-3));  // NatureWorks Ingeo 4043D data sheet
@@ -91,7 +92,7 @@ TEST_CASE("bodies: mesh parts are read relative to the design file, with units",
       "bodies:\n  links:\n    - name: A\n      frame: 1\n      parts:\n"
       "        - {name: cube, mesh: parts/cube.stl, units: mm, material: aluminium_6061_t6}\n",
       (dir / "robot.yaml").string());
-  const MassResult r = compute_body_mass_properties(d);
+  const MassResult r = blue::check::compute_body_mass_properties(d);
   CHECK_THAT(r.bodies[0].mp.mass, WithinRel(d.materials.at("aluminium_6061_t6").density * 8e-6, 1e-9));
   CHECK(r.bodies[0].parts[0].kind == "mesh");
   fs::remove_all(dir);
@@ -113,17 +114,17 @@ TEST_CASE("bodies: bad sections are refused with file, line and field", "[analys
                     Contains("size"));
   const auto missing = load("bodies:\n  links:\n    - name: A\n      frame: 1\n      parts:\n"
                             "        - {name: p, mesh: nowhere.stl, material: pla}\n");
-  CHECK_THROWS_WITH(compute_body_mass_properties(missing), Contains("nowhere.stl") && Contains("no such file"));
+  CHECK_THROWS_WITH(blue::check::compute_body_mass_properties(missing), Contains("nowhere.stl") && Contains("no such file"));
   const auto crossing = load("bodies:\n  links:\n    - name: A\n      frame: 1\n      parts:\n"
                              "        - {name: p, material: pla, solid: {shape: extrusion, rectangle: [20 mm, 20 mm], length: 5 mm,"
                              " holes: [{center: [9 mm, 0 mm], diameter: 6 mm}]}}\n");
-  CHECK_THROWS_WITH(compute_body_mass_properties(crossing), Contains("parts[0].solid") && Contains("cross or touch"));
+  CHECK_THROWS_WITH(blue::check::compute_body_mass_properties(crossing), Contains("parts[0].solid") && Contains("cross or touch"));
 }
 
 TEST_CASE("bodies: the embedded BLUE design has bodies r_shin, A-F with plausible mass properties", "[analysis][mass][design]") {
   const design::Design d = design::load_embedded_design();
   REQUIRE(d.bodies);
-  const MassResult r = compute_body_mass_properties(d);
+  const MassResult r = blue::check::compute_body_mass_properties(d);
   for (const char* n : {"r_shin", "A", "B", "C", "D", "E", "F"}) {
     const BodyResult* b = r.find(n);
     REQUIRE(b != nullptr);
@@ -153,8 +154,8 @@ TEST_CASE("bodies: the optimized shin mesh replaces the stand-in at the stand-in
   meshes::TriangleMesh shin = meshes::make_box({0.04, 0.16, 0.01});
   shin.V.rowwise() += Eigen::RowVector3d(0.02, 0.08, 0.005);
   const design::Design d = design::load_embedded_design();
-  const MassResult stand_in = compute_body_mass_properties(d);
-  const MassResult opt = compute_body_mass_properties(d, &shin);
+  const MassResult stand_in = blue::check::compute_body_mass_properties(d);
+  const MassResult opt = blue::check::compute_body_mass_properties(d, &shin);
   CHECK(opt.optimized_shin_used);
   for (const char* n : {"F", "r_shin"}) {
     const PartResult* a = nullptr;

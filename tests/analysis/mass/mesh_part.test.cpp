@@ -18,6 +18,7 @@
 #include "meshes/primitives/primitives.hpp"
 #include "tests/meshes/test_util.hpp"
 #include "tests/meshes/zip_util.hpp"
+#include "check/design_inputs.hpp"
 
 using Catch::Matchers::Contains;
 using Catch::Matchers::WithinRel;
@@ -101,14 +102,14 @@ TEST_CASE("bodies: weld: on a mesh part welds it, and a 3MF's own unit is used w
       head + "        - {name: ball, mesh: seam.stl, units: mm, weld: 0.001 mm, material: aluminium_6061_t6}\n"
              "        - {name: cube, mesh: cube_cm.3mf, material: aluminium_6061_t6}\n",
       (dir / "robot.yaml").string());
-  const MassResult r = compute_body_mass_properties(d);
+  const MassResult r = blue::check::compute_body_mass_properties(d);
   const double rho = d.materials.at("aluminium_6061_t6").density;
   // The STL was written in mm from metres: the sphere read back is the same size.
   CHECK_THAT(r.bodies[0].mp.mass, WithinRel(rho * (meshes::check_mesh(sphere()).volume + 1e-6), 1e-6));
   // units: mm given for the centimetre 3MF contradicts it: refused naming the field and the unit.
   const auto bad = design::load_design_text(head + "        - {name: cube, mesh: cube_cm.3mf, units: mm, material: aluminium_6061_t6}\n",
                                             (dir / "robot.yaml").string());
-  CHECK_THROWS_WITH(compute_body_mass_properties(bad), Contains("units = mm contradicts the file's own unit=\"centimeter\""));
+  CHECK_THROWS_WITH(blue::check::compute_body_mass_properties(bad), Contains("units = mm contradicts the file's own unit=\"centimeter\""));
   CHECK_THROWS_WITH(design::load_design_text(head + "        - {name: ball, mesh: seam.stl, weld: 0 mm, material: pla}\n",
                                              (dir / "robot.yaml").string()),
                     Contains("robot.yaml:8: bodies.links[0].parts[0].weld = 0 mm: must be > 0"));

@@ -1,3 +1,3 @@
 blue_add_test(NAME test_shaft
   SOURCES fatigue.test.cpp marin.test.cpp shaft_model.test.cpp shaft_checks.test.cpp
-  LIBS blue::analysis)
+  LIBS blue::analysis blue::check)

@@ -4,6 +4,7 @@
 
 #include "analysis/belt/belt_checks.hpp"
 #include "analysis/design/design.hpp"
+#include "check/design_inputs.hpp"
 
 using namespace blue;
 using Catch::Matchers::WithinAbs;
@@ -20,7 +21,7 @@ const Check& find(const std::vector<Check>& checks, const std::string& id) {
 
 TEST_CASE("shaft_checks: the paper's silver-steel shaft (6 / 7.6 / 6 mm) carries the two belt pulls in equilibrium",
           "[analysis][shaft][paper]") {
-  const auto r = belt::run_transmission_checks(design::load_embedded_design());
+  const auto r = blue::check::run_transmission_checks(design::load_embedded_design());
   REQUIRE(r.transmission_shaft);
   const auto& s = *r.transmission_shaft;
   CHECK_THAT(s.model.segments[0].diameter, WithinRel(6e-3, 1e-12));   // paper d1
@@ -57,7 +58,7 @@ TEST_CASE("shaft_checks: the paper's silver-steel shaft (6 / 7.6 / 6 mm) carries
 TEST_CASE("shaft_checks: the internal shaft's torque capacity is compared with the highest output torque; the "
           "paper's 40 N*m is shown beside it",
           "[analysis][shaft][paper]") {
-  const auto r = belt::run_transmission_checks(design::load_embedded_design());
+  const auto r = blue::check::run_transmission_checks(design::load_embedded_design());
   const Check& c = find(r.checks, "internal_shaft.torque_capacity");
   double top = 0;
   for (const auto& row : r.rows) top = std::max(top, row.output_torque);
@@ -77,7 +78,7 @@ TEST_CASE("shaft_checks: an endurance limit above Sut and Sy of a printed part m
   // The embedded design gives the printed internal shaft Se = 64.93 MPa (the paper's Se of PLA
   // in its base equation) while its material has Sut = 50 MPa and Sy = 45 MPa: Se > Sut is
   // impossible (Shigley 10th ed. sec. 6-7: Se' <= 0.5 Sut for steels, and never above Sut).
-  const auto r = belt::run_transmission_checks(design::load_embedded_design());
+  const auto r = blue::check::run_transmission_checks(design::load_embedded_design());
   for (const char* id : {"internal_shaft.safety_factor", "internal_shaft.torque_capacity"}) {
     const Check& c = find(r.checks, id);
     INFO(id);
@@ -97,7 +98,7 @@ TEST_CASE("shaft_checks: a torque capacity whose radicand is negative (bending a
   // pi^2 (D^4 - d^4)^2 Se^2 / (fs^2 D^2). With Se = 1 MPa (valid: below Sy) on the internal
   // shaft (D = 20 mm, d = 8 mm, fs = 2) the right side is 1.5e-10 Se^2 = 150 N^2*m^2, so any
   // Ma above 12.2 / (32 Kf) = 0.38 N*m leaves no torque.
-  const auto r = belt::run_transmission_checks(
+  const auto r = blue::check::run_transmission_checks(
       design::load_embedded_design({{"transmission.internal_shaft.endurance_limit", "1 MPa"}}));
   const Check& c = find(r.checks, "internal_shaft.torque_capacity");
   REQUIRE(c.value == 0.0);
@@ -112,7 +113,7 @@ TEST_CASE("shaft_checks: the fatigue card lists the Marin factors and notch fact
   // The transmission shaft is silver steel (Sut 700 MPa), ground, at 99 % reliability (blue.yaml).
   // Shigley 10th ed.: Se' = 0.5 Sut (eq. 6-8); ka = 1.58 Sut^-0.085, ground (Table 6-2);
   // kb = (d / 7.62 mm)^-0.107 (eq. 6-20); ke = 0.814 at 99 % (Table 6-5); Kf = 1 + q (Kt - 1) (eq. 6-32).
-  const auto r = belt::run_transmission_checks(design::load_embedded_design());
+  const auto r = blue::check::run_transmission_checks(design::load_embedded_design());
   const Check& c = find(r.checks, "transmission_shaft.safety_factor");
   auto in = [&](const std::string& name) {
     for (const Quantity& q : c.inputs)

@@ -1,3 +1,3 @@
 blue_add_test(NAME test_stress
   SOURCES printed_part.test.cpp
-  LIBS blue::analysis)
+  LIBS blue::analysis blue::check)

@@ -7,6 +7,7 @@
 #include "core/input_error.hpp"
 #include "analysis/stress/printed_part.hpp"
 #include "analysis/stress/printed_parts.hpp"
+#include "check/design_inputs.hpp"
 
 using namespace blue;
 using Catch::Matchers::WithinAbs;
@@ -25,7 +26,7 @@ TEST_CASE("printed_part: the paper's base equation gives 8.050 N, not the printe
   const double expected = 64.93e6 / 2 * 5.645e-7 / (1.57 * 1.45);
   CHECK_THAT(stress::allowable_force(s).force, WithinRel(expected, 1e-13));
   CHECK_THAT(expected, WithinRel(8.0503, 1e-4));
-  const auto r = belt::run_transmission_checks(design::load_embedded_design());
+  const auto r = blue::check::run_transmission_checks(design::load_embedded_design());
   const Check* c = nullptr;
   for (const auto& k : r.checks)
     if (k.id == "base.allowable_force") c = &k;
@@ -51,7 +52,7 @@ TEST_CASE("printed_part: the paper's femur equation gives 113.50 N vs the printe
   s.section_modulus = 7.246e-9 / 0.01;
   CHECK_THAT(stress::allowable_force(s).force, WithinRel(expected, 1e-12));
   CHECK_THAT(expected, WithinRel(113.497, 1e-5));
-  const auto r = belt::run_transmission_checks(design::load_embedded_design());
+  const auto r = blue::check::run_transmission_checks(design::load_embedded_design());
   const Check* c = nullptr;
   for (const auto& k : r.checks)
     if (k.id == "femur.allowable_force") c = &k;
@@ -126,7 +127,7 @@ TEST_CASE("printed_parts: one validity rule: BLUE's Se = 64.93 MPa above PLA's S
           "femur (60 MPa) and the internal shaft all invalid, with the same reason for the same input",
           "[analysis][stress][validity]") {
   // PLA's Sut = 50 MPa and Sy = 45 MPa: the built-in library (MatWeb typical FDM values).
-  const auto r = belt::run_transmission_checks(design::load_embedded_design());
+  const auto r = blue::check::run_transmission_checks(design::load_embedded_design());
   const Check& base = find_check(r.checks, "base.allowable_force");
   const Check& femur = find_check(r.checks, "femur.allowable_force");
   const Check& shaft = find_check(r.checks, "internal_shaft.safety_factor");
@@ -164,7 +165,7 @@ TEST_CASE("printed_parts: BLUE's base lever 1.57 m (the paper prints no unit) is
           "with the allowable force read in mm and in cm",
           "[analysis][stress][plausibility]") {
   // F = (Se / fs) Z / (L Kf): 64.93 MPa / 2 x 5.645e-7 m^3 / (0.0157 m x 1.45) = 805.0 N (the issue's 805 N).
-  const auto r = belt::run_transmission_checks(design::load_embedded_design());
+  const auto r = blue::check::run_transmission_checks(design::load_embedded_design());
   const Check& base = find_check(r.checks, "base.allowable_force");
   bool warned = false;
   for (const std::string& n : base.notes)

@@ -18,6 +18,7 @@
 #include "analysis/dynamics/motors.hpp"
 #include "analysis/dynamics/rnea.hpp"
 #include "analysis/dynamics/simulate.hpp"
+#include "check/design_inputs.hpp"
 
 using namespace blue::dynamics;
 
@@ -48,7 +49,7 @@ double time_per_call(F&& f, long calls) {
 int main(int argc, char** argv) {
   const bool quick = argc > 1 && std::strcmp(argv[1], "--quick") == 0;
   const blue::design::Design d = blue::design::load_embedded_design();
-  const BuiltRobot b = build_robot(d);
+  const BuiltRobot b = blue::check::build_robot(d);
   const Model& m = b.model;
   const int n = m.nq();
   Data data(m);

@@ -29,6 +29,7 @@
 #include "analysis/dynamics/dcg.hpp"
 #include "analysis/dynamics/motors.hpp"
 #include "analysis/dynamics/rnea.hpp"
+#include "check/design_inputs.hpp"
 
 using namespace blue::dynamics;
 
@@ -99,7 +100,7 @@ int main(int argc, char** argv) {
     else if (std::strcmp(argv[k], "--reps") == 0 && k + 1 < argc) reps = std::max(1, std::atoi(argv[++k]));
   }
   const blue::design::Design d = blue::design::load_embedded_design();
-  const BuiltRobot b = build_robot(d);
+  const BuiltRobot b = blue::check::build_robot(d);
   const Model& m = b.model;
   const int n = m.nq();
   const KDL::Chain chain = kdl_chain(m);

@@ -1,4 +1,4 @@
-#include "analysis/identify/fitted_design.hpp"
+#include "check/fitted_design.hpp"
 
 #include <regex>
 #include <sstream>
@@ -7,7 +7,12 @@
 #include "analysis/design/design.hpp"
 #include "core/input_error.hpp"
 
-namespace blue::identify {
+namespace blue::check {
+
+using identify::Estimate;
+using identify::FitResult;
+using identify::Parameter;
+using identify::parameter_unit;
 
 namespace {
 
@@ -116,4 +121,4 @@ std::string fitted_design_text(const std::string& text, const std::string& file_
   return out;
 }
 
-}  // namespace blue::identify
+}  // namespace blue::check

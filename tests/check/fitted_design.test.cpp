@@ -5,8 +5,9 @@
 
 #include "analysis/design/design.hpp"
 #include "analysis/dynamics/motors.hpp"
-#include "analysis/identify/fitted_design.hpp"
+#include "check/fitted_design.hpp"
 #include "core/input_error.hpp"
+#include "check/design_inputs.hpp"
 
 using Catch::Matchers::Contains;
 using Catch::Matchers::WithinRel;
@@ -40,7 +41,7 @@ TEST_CASE("fitted_design: fitted values replace the design's, with old -> new, l
   r.estimates = {estimate(Parameter::damping, 0.05, 0.0812, true), estimate(Parameter::friction, 0.0, 0.0593, true),
                  estimate(Parameter::torque_constant, 0.0105, 0.0110, true),
                  estimate(Parameter::rotor_inertia, 3e-6, 9e-6, false)};
-  const std::string out = fitted_design_text(text, "blue.yaml", r, "hip.csv", "2026-12-19");
+  const std::string out = blue::check::fitted_design_text(text, "blue.yaml", r, "hip.csv", "2026-12-19");
   const std::string damping = line_with(out, "  damping: ");
   CHECK_THAT(damping, Contains("damping: 0.0812 N*m*s/rad  # fitted: 0.05 -> 0.0812 N*m*s/rad") &&
                           Contains("from hip.csv (l_hip_flexion, 2026-12-19)") && Contains("was: assumed: viscous"));
@@ -59,7 +60,7 @@ TEST_CASE("fitted_design: fitted values replace the design's, with old -> new, l
   const design::Design d = design::load_design_text(out, "fitted.yaml");
   CHECK_THAT(d.dynamics->robot.damping, WithinRel(0.0812, 1e-12));
   CHECK_THAT(d.dynamics->robot.friction, WithinRel(0.0593, 1e-12));
-  const dynamics::BuiltRobot b = dynamics::build_robot(d);
+  const dynamics::BuiltRobot b = blue::check::build_robot(d);
   CHECK_THAT(b.actuators[4].motor.torque_constant, WithinRel(0.0110, 1e-12));
   CHECK_THAT(b.model.friction[2], WithinRel(0.0593, 1e-12));
 }
@@ -68,7 +69,7 @@ TEST_CASE("fitted_design: the design defaults keep friction zero and the datashe
           "[analysis][identify][regression]") {
   const design::Design d = design::load_embedded_design();
   CHECK(d.dynamics->robot.friction == 0.0);
-  const dynamics::BuiltRobot b = dynamics::build_robot(d);
+  const dynamics::BuiltRobot b = blue::check::build_robot(d);
   CHECK(b.model.friction.size() == 0);  // no friction vector: the dynamics are as before
   const dynamics::DcMotor m = dynamics::derive_motor(d.dynamics->motor.rating);
   CHECK(b.actuators[0].motor.torque_constant == m.torque_constant);
@@ -78,7 +79,7 @@ TEST_CASE("fitted_design: a flow-style robot section is refused with its line", 
   FitResult r;
   r.joint = "l_hip_flexion";
   r.estimates = {estimate(Parameter::damping, 0.05, 0.08, true)};
-  CHECK_THROWS_WITH(fitted_design_text("design: {name: x}\nrobot: {damping: 0.05 N*m*s/rad}\n", "x.yaml", r, "hip.csv",
+  CHECK_THROWS_WITH(blue::check::fitted_design_text("design: {name: x}\nrobot: {damping: 0.05 N*m*s/rad}\n", "x.yaml", r, "hip.csv",
                                        "2026-12-19"),
                     Contains("x.yaml:2:") && Contains("flow style"));
 }

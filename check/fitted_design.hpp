@@ -12,13 +12,13 @@
 
 #include "analysis/identify/fit.hpp"
 
-namespace blue::identify {
+namespace blue::check {
 
 /// Returns `design_text` with the identified estimates of `result` written in. `log_file` and
 /// `date` (YYYY-MM-DD) go into the comments. The result is loaded again (load_design_text) to
 /// check it; throws InputError when the file's robot: or motor: section is not in block style
 /// (the key cannot be found to edit) or the edited text does not validate.
-std::string fitted_design_text(const std::string& design_text, const std::string& file_name, const FitResult& result,
+std::string fitted_design_text(const std::string& design_text, const std::string& file_name, const identify::FitResult& result,
                                const std::string& log_file, const std::string& date);
 
-}  // namespace blue::identify
+}  // namespace blue::check
