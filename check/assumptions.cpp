@@ -4,7 +4,11 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <atomic>
+#include <map>
+#include <mutex>
 #include <regex>
+#include <thread>
 
 #include <fmt/format.h>
 
@@ -36,6 +40,17 @@ bool perturbable(const design::ValueSource& v) {
   std::string rest;
   bool integer;
   return literal(v.value, x, rest, integer) && x != 0;
+}
+
+// "mass 120, dynamics 130" (the stages that ran since `before`, in stage-key order).
+std::string ran_text(const std::map<std::string, std::size_t>& before, const std::map<std::string, std::size_t>& now) {
+  std::string out;
+  for (const auto& [stage, n] : now) {
+    const auto b = before.find(stage);
+    const std::size_t k = n - (b == before.end() ? 0 : b->second);
+    if (k) out += (out.empty() ? "" : ", ") + stage + " " + std::to_string(k);
+  }
+  return out.empty() ? "none" : out;
 }
 
 }  // namespace
@@ -97,21 +112,27 @@ AssumptionRegister build_assumption_register(const design::Design& design, const
   StageCache own;
   if (!quiet.cache) quiet.cache = &own;
   const std::size_t hits0 = quiet.cache->hits(), misses0 = quiet.cache->misses();
-  std::size_t done = 0;
-  for (const design::ValueSource* v : todo) {
-    ++done;
-    AssumptionInfluence a;
+  const std::map<std::string, std::size_t> ran0 = quiet.cache->misses_by_stage();
+  // Each value is moved on its own (a run of its own on the shared cache), so the values are
+  // measured on `threads` threads at once; each result goes to its value's slot, in order.
+  std::vector<AssumptionInfluence> measured(todo.size());
+  std::atomic<std::size_t> next{0}, started{0}, runs{0};
+  std::mutex progress_mutex;
+  auto measure = [&](std::size_t i) {
+    const design::ValueSource* v = todo[i];
+    AssumptionInfluence& a = measured[i];
     a.source = *v;
     double x = 0;
     std::string rest;
     bool integer = false;
     literal(v->value, x, rest, integer);
     if (!options.quiet && options.progress) {
+      std::lock_guard<std::mutex> lock(progress_mutex);
       ProgressEvent e;
       e.stage = "assumptions";
-      e.index = done;
+      e.index = ++started;
       e.count = todo.size();
-      e.text = fmt::format("      assumptions {}/{}: {} = {}", done, todo.size(), v->path, v->value);
+      e.text = fmt::format("      assumptions {}/{}: {} = {}", e.index, todo.size(), v->path, v->value);
       options.progress(e);
     }
     std::optional<Run> moved;
@@ -128,7 +149,7 @@ AssumptionRegister build_assumption_register(const design::Design& design, const
       try {
         const design::Design d = design::load_design_text(design.text, design.source_file, o);
         moved = run_check(d, quiet);
-        ++reg.runs;
+        ++runs;
         a.perturbed_value = text;
         a.relative_change = (y - x) / x;
         break;
@@ -138,8 +159,7 @@ AssumptionRegister build_assumption_register(const design::Design& design, const
     }
     if (!moved) {
       a.error = why;
-      reg.assumptions.push_back(std::move(a));
-      continue;
+      return;
     }
     for (const Check& c : base.checks) {
       const auto it = std::find_if(moved->checks.begin(), moved->checks.end(), [&](const Check& k) { return k.id == c.id; });
@@ -160,8 +180,19 @@ AssumptionRegister build_assumption_register(const design::Design& design, const
     std::stable_sort(a.affected.begin(), a.affected.end(), [](const CheckResponse& p, const CheckResponse& q) {
       return std::abs(p.elasticity) > std::abs(q.elasticity);
     });
-    reg.assumptions.push_back(std::move(a));
-  }
+  };
+  auto worker = [&] {
+    for (std::size_t i = next++; i < todo.size(); i = next++) measure(i);
+  };
+  const unsigned hw = options.threads > 0 ? static_cast<unsigned>(options.threads)
+                                          : std::max(1u, std::thread::hardware_concurrency());
+  const std::size_t nt = std::max<std::size_t>(1, std::min<std::size_t>(hw, todo.size()));
+  std::vector<std::thread> pool;
+  for (std::size_t t = 1; t < nt; ++t) pool.emplace_back(worker);
+  worker();
+  for (std::thread& t : pool) t.join();
+  reg.runs = runs;
+  for (AssumptionInfluence& a : measured) reg.assumptions.push_back(std::move(a));
   std::stable_sort(reg.assumptions.begin(), reg.assumptions.end(),
                    [](const AssumptionInfluence& p, const AssumptionInfluence& q) {
                      if (p.flips_verdict != q.flips_verdict) return p.flips_verdict;
@@ -172,9 +203,9 @@ AssumptionRegister build_assumption_register(const design::Design& design, const
       "each assumed literal number moved by {:+.0f} % (-{:.0f} % where the design refuses the increase; integers by "
       "at least 1) and every check run again: {} runs in {:.1f} s; a stage whose inputs (its design sections and "
       "the stages it reads) the moved value does not reach was not run again but taken from the stage cache "
-      "({} of {} stage runs)",
+      "({} of {} stage runs; run again: {})",
       100 * options.step, 100 * options.step, reg.runs, reg.seconds, quiet.cache->hits() - hits0,
-      quiet.cache->hits() - hits0 + quiet.cache->misses() - misses0));
+      quiet.cache->hits() - hits0 + quiet.cache->misses() - misses0, ran_text(ran0, quiet.cache->misses_by_stage())));
   reg.notes.push_back("influence = largest |elasticity| of a check's utilisation, (du/u)/(dv/v); values written as "
                       "expressions of other values (e.g. `femur - 10 mm`) are not inputs of their own and are not moved");
   return reg;

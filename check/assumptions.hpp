@@ -17,6 +17,9 @@ struct RegisterOptions {
   Progress progress;
   /// Move only the values whose path starts with one of these (empty: every assumed value).
   std::vector<std::string> only_under;
+  /// Values measured at once, each on its own thread (0: one per hardware thread). The
+  /// register is the same for any count: each value's run is independent of the others'.
+  int threads = 0;
 };
 
 /// Throws InputError (exit 2) for options that would make the register meaningless: a step that

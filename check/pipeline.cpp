@@ -102,29 +102,66 @@ void yaml_text(const YAML::Node& n, std::string& out) {
   }
 }
 
+// The text of the subtree at the dotted path `segs[k..]` below `n`. A segment "*" stands for
+// every element of a sequence (or value of a map), each under its index (or key), so that
+// "transmission.stages.*.driver_teeth" reads the tooth counts of every stage and nothing else
+// of them (the number of stages included).
+void path_text(const YAML::Node& n, const std::vector<std::string>& segs, std::size_t k, std::string& out) {
+  if (k == segs.size()) return yaml_text(n, out);
+  if (segs[k] == "*") {
+    if (n.IsSequence()) {
+      out += "[";
+      std::size_t i = 0;
+      for (const YAML::Node& e : n) {
+        out += std::to_string(i++) + ":";
+        path_text(e, segs, k + 1, out);
+        out += ",";
+      }
+      out += "]";
+    } else if (n.IsMap()) {
+      out += "{";
+      for (const auto& kv : n) {
+        yaml_text(kv.first, out);
+        out += "=";
+        path_text(kv.second, segs, k + 1, out);
+        out += ",";
+      }
+      out += "}";
+    } else {
+      out += "~absent";
+    }
+    return;
+  }
+  if (!n.IsMap()) {
+    out += "~absent";
+    return;
+  }
+  const YAML::Node next = n[segs[k]];
+  if (!next.IsDefined()) {
+    out += "~absent";
+    return;
+  }
+  path_text(next, segs, k + 1, out);
+}
+
 // The text of one declared input of a stage (Stage::reads).
 std::string input_text(const design::Design& d, const Options& options, const std::string& what) {
   if (what == "options.topopt") return options.topopt == TopoptMode::three_d ? "3d" : "2d";
   // The design file's name: mesh and log paths are relative to its folder, and the `where` of a
   // part, a bench test or a custom motor (file:line) is part of a stage's output.
   if (what == "file") return d.source_file;
-  std::string out;
   if (!d.root) return "~no root";
-  YAML::Node cur;
-  cur.reset(d.root->yaml());
-  std::size_t start = 0;
-  while (start <= what.size()) {
+  std::vector<std::string> segs;
+  for (std::size_t start = 0;;) {
     const std::size_t dot = what.find('.', start);
-    const std::string seg = what.substr(start, dot == std::string::npos ? std::string::npos : dot - start);
-    const YAML::Node& c = cur;
-    if (!c.IsMap()) return "~absent";
-    const YAML::Node next = c[seg];
-    if (!next.IsDefined()) return "~absent";
-    cur.reset(next);
+    segs.push_back(what.substr(start, dot == std::string::npos ? std::string::npos : dot - start));
     if (dot == std::string::npos) break;
     start = dot + 1;
   }
-  yaml_text(cur, out);
+  YAML::Node root;
+  root.reset(d.root->yaml());
+  std::string out;
+  path_text(root, segs, 0, out);
   return out;
 }
 

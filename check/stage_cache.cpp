@@ -33,7 +33,13 @@ std::shared_ptr<const StageOutput> StageCache::find(const std::string& stage, co
       }
   }
   ++misses_;
+  ++misses_by_stage_[stage];
   return nullptr;
+}
+
+std::map<std::string, std::size_t> StageCache::misses_by_stage() const {
+  std::lock_guard<std::mutex> lock(mutex_);
+  return misses_by_stage_;
 }
 
 void StageCache::store(const std::string& stage, const std::string& key, std::shared_ptr<const StageOutput> output) {

@@ -65,6 +65,8 @@ class StageCache {
 
   std::size_t hits() const;    ///< find() calls answered: stage runs saved
   std::size_t misses() const;  ///< find() calls not answered: stages that ran
+  /// misses() by stage key (the stages that ran, and how often).
+  std::map<std::string, std::size_t> misses_by_stage() const;
   const std::string& dir() const { return dir_; }
 
  private:
@@ -77,6 +79,7 @@ class StageCache {
   std::map<std::string, Slot> slots_;
   std::list<std::pair<std::string, std::shared_ptr<const void>>> memos_;
   std::size_t hits_ = 0, misses_ = 0;
+  std::map<std::string, std::size_t> misses_by_stage_;
 };
 
 /// The git revision this library was built from (`git describe`), or "unknown": part of every

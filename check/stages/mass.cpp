@@ -1,6 +1,7 @@
 // Stage "mass": mass properties of every body, with the optimized shin mesh (analysis/mass).
-//   reads  bodies, environment (gravity), robot (the links the parts must span), the design
-//          file's folder (mesh paths); the shin_mesh stage's mesh
+//   reads  bodies, environment (gravity), of robot only what the links the parts must span are
+//          (robot.joints.*.name, robot.joints.*.a, robot.tool: mass::check_bodies_fit_links), the
+//          design file's folder (mesh paths); the shin_mesh stage's mesh
 //   writes Run::mass
 #include "analysis/mass/bodies.hpp"
 #include "analysis/mass/link_fit.hpp"
@@ -32,7 +33,7 @@ void stage_mass(Context& ctx, StageRecord& rec) {
 }  // namespace
 
 const Stage kMassStage{"mass", "Mass properties of every body",
-                       /*reads=*/{"bodies", "environment", "robot", "file"}, /*after=*/{"shin_mesh"}, stage_mass,
+                       /*reads=*/{"bodies", "environment", "robot.joints.*.name", "robot.joints.*.a", "robot.tool", "file"}, /*after=*/{"shin_mesh"}, stage_mass,
                        /*writes=*/[](const Run& from, Run& to) { to.mass = from.mass; }};
 
 }  // namespace blue::check

@@ -11,7 +11,7 @@
 using namespace blue;
 
 namespace {
-const Check& check(const dynamics::MotorVerdict& v, const std::string& id) {
+const Check& verdict_check(const dynamics::MotorVerdict& v, const std::string& id) {
   const auto it = std::find_if(v.checks.begin(), v.checks.end(), [&](const Check& c) { return c.id == id; });
   REQUIRE(it != v.checks.end());
   return *it;
@@ -54,14 +54,14 @@ TEST_CASE("both stances: the standing posture is mirror-symmetric, so each abduc
   const dynamics::MotorVerdict vb = blue::check::run_motor_verdict(d, nullptr, both);
   const dynamics::MotorVerdict v1 = blue::check::run_motor_verdict(d, nullptr, one);
   // Right foot fixed only: the left abduction motor holds almost nothing (it carries the swing leg).
-  CHECK(check(v1, "motor.l_hip_abduction.static_hold").value < 0.25 * check(v1, "motor.r_hip_abduction.static_hold").value);
+  CHECK(verdict_check(v1, "motor.l_hip_abduction.static_hold").value < 0.25 * verdict_check(v1, "motor.r_hip_abduction.static_hold").value);
   CHECK(v1.mirrored_runs.empty());
   // Either stance: the left motor holds the robot when it stands on the left leg, as the right one does.
-  CHECK(check(vb, "motor.l_hip_abduction.static_hold").value ==
-        Approx(check(vb, "motor.r_hip_abduction.static_hold").value).epsilon(1e-9));
+  CHECK(verdict_check(vb, "motor.l_hip_abduction.static_hold").value ==
+        Approx(verdict_check(vb, "motor.r_hip_abduction.static_hold").value).epsilon(1e-9));
   // A joint's checks are never better than with one stance.
   for (const Check& c : v1.checks) {
-    const Check& b = check(vb, c.id);
+    const Check& b = verdict_check(vb, c.id);
     INFO(c.id);
     if (c.sense == Sense::at_most) CHECK(b.value >= c.value - 1e-12);
   }
