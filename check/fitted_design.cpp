@@ -5,6 +5,7 @@
 #include <vector>
 
 #include "analysis/design/design.hpp"
+#include "core/format.hpp"
 #include "core/input_error.hpp"
 
 namespace blue::check {
@@ -16,12 +17,6 @@ using identify::parameter_unit;
 
 namespace {
 
-std::string num(double v) {
-  std::ostringstream s;
-  s.precision(5);
-  s << v;
-  return s.str();
-}
 
 std::size_t indent_of(const std::string& line) {
   const std::size_t i = line.find_first_not_of(' ');
@@ -107,9 +102,9 @@ std::string fitted_design_text(const std::string& text, const std::string& file_
         scope = "; every actuator's motor, replaces the datasheet-derived value";
         break;
     }
-    const std::string comment = "fitted: " + num(e.design) + " -> " + num(e.value) + " " + unit + " (std " +
-                                num(e.std) + ") from " + log_file + " (" + r.joint + ", " + date + ")" + scope;
-    set_key(lines, file_name, section, key, num(e.value) + " " + unit, comment, after);
+    const std::string comment = "fitted: " + format_g(e.design, 5) + " -> " + format_g(e.value, 5) + " " + unit + " (std " +
+                                format_g(e.std, 5) + ") from " + log_file + " (" + r.joint + ", " + date + ")" + scope;
+    set_key(lines, file_name, section, key, format_g(e.value, 5) + " " + unit, comment, after);
   }
   std::string out;
   for (const auto& l : lines) out += l + "\n";

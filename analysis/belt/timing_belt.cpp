@@ -6,6 +6,7 @@
 #include <sstream>
 
 #include "analysis/design/design_node.hpp"
+#include "core/format.hpp"
 #include "core/input_error.hpp"
 
 namespace blue::belt {
@@ -26,12 +27,6 @@ std::string upper(std::string s) {
   return s;
 }
 
-std::string fmt(double v) {
-  std::ostringstream o;
-  o.precision(10);
-  o << v;
-  return o.str();
-}
 
 }  // namespace
 
@@ -112,8 +107,8 @@ BeltDesignation parse_belt_designation(const std::string& text, const std::strin
   const double teeth = length / b.pitch->pitch;
   const double whole = std::round(teeth);
   if (std::abs(teeth - whole) > 1e-6 * teeth)
-    return fail("pitch length " + fmt(length * 1e3) + " mm is not a whole number of " + b.pitch->name +
-                " teeth (" + fmt(teeth) + ")");
+    return fail("pitch length " + format_g(length * 1e3, 10) + " mm is not a whole number of " + b.pitch->name +
+                " teeth (" + format_g(teeth, 10) + ")");
   b.pitch_length = length;
   b.teeth = static_cast<int>(whole);
   return b;

@@ -8,6 +8,7 @@
 
 #include "analysis/dynamics/dcg.hpp"
 #include "analysis/dynamics/rnea.hpp"
+#include "core/format.hpp"
 #include "core/input_error.hpp"
 
 namespace blue::dynamics {
@@ -17,12 +18,6 @@ namespace {
 constexpr double kRpm = 60.0 / (2.0 * M_PI);  // rpm per rad/s
 constexpr double kDeg = 180.0 / M_PI;
 
-std::string fmt(double v, int prec = 4) {
-  std::ostringstream s;
-  s.precision(prec);
-  s << v;
-  return s.str();
-}
 
 double continuous_joint_torque(const Actuator& a) {
   return a.torque_per_amp() * std::min(a.motor.continuous_current, a.driver.continuous_current);
@@ -125,12 +120,12 @@ ZeroInputResult run_zero_input(const Model& model, const std::vector<Actuator>& 
   }
   // Interpretation, and the published final angles when the design gives them.
   auto where = [&](int j) {
-    std::string s = model.joint_names[j] + " ends at " + fmt(z.final_q[j] * kDeg, 3) + " deg";
-    if (z.at_limit[j] > 0) s += " (on its upper limit " + fmt(model.limit[j].upper * kDeg, 3) + " deg)";
-    if (z.at_limit[j] < 0) s += " (on its lower limit " + fmt(model.limit[j].lower * kDeg, 3) + " deg)";
+    std::string s = model.joint_names[j] + " ends at " + format_g(z.final_q[j] * kDeg, 3) + " deg";
+    if (z.at_limit[j] > 0) s += " (on its upper limit " + format_g(model.limit[j].upper * kDeg, 3) + " deg)";
+    if (z.at_limit[j] < 0) s += " (on its lower limit " + format_g(model.limit[j].lower * kDeg, 3) + " deg)";
     return s;
   };
-  std::string all = "zero input from standing, " + fmt(opt.duration, 3) + " s: ";
+  std::string all = "zero input from standing, " + format_g(opt.duration, 3) + " s: ";
   for (int j = 0; j < n; ++j) all += (j ? "; " : "") + where(j);
   all += z.settled ? " (settled: every |q̇| < 1 deg/s)" : " (still moving at the end)";
   z.notes.push_back(all);
@@ -141,7 +136,7 @@ ZeroInputResult run_zero_input(const Model& model, const std::vector<Actuator>& 
   if (!z.paper_final.empty()) {
     std::string s = "published final angles (trajectories.zero_input.paper) vs the model:";
     for (const auto& [j, angle] : z.paper_final)
-      s += " " + model.joint_names[j] + " " + fmt(angle * kDeg, 3) + " deg vs " + fmt(z.final_q[j] * kDeg, 3) + " deg;";
+      s += " " + model.joint_names[j] + " " + format_g(angle * kDeg, 3) + " deg vs " + format_g(z.final_q[j] * kDeg, 3) + " deg;";
     s += " the model has no ground contact, so a publication's 'fell to the ground' is a contact its equations "
          "do not contain";
     z.notes.push_back(s);
@@ -296,12 +291,12 @@ MotorVerdict motor_verdict(const Model& model, const std::vector<Actuator>& act,
 
     // Root causes: peak torque, envelope and peak current restate one torque limit; RMS torque
     // and RMS current one continuous limit (reports show each once, with its equivalents).
-    const std::string torque_cause = who + ": peak torque demand " + fmt(peak_tau, 4) +
+    const std::string torque_cause = who + ": peak torque demand " + format_g(peak_tau, 4) +
                                      " N*m against the actuator's torque limit (stall torque through the reduction " +
-                                     fmt(stall, 4) + " N*m, driver peak current " + fmt(a.driver.peak_current, 4) + " A)";
+                                     format_g(stall, 4) + " N*m, driver peak current " + format_g(a.driver.peak_current, 4) + " A)";
     const std::string torque_action = "raise the actuator's torque (reduction, motor, driver current) or lower the demand";
-    const std::string cont_cause = who + ": RMS torque demand " + fmt(rms_tau, 4) + " N*m against the continuous torque " +
-                                   fmt(cont, 4) + " N*m (motor and driver continuous current)";
+    const std::string cont_cause = who + ": RMS torque demand " + format_g(rms_tau, 4) + " N*m against the continuous torque " +
+                                   format_g(cont, 4) + " N*m (motor and driver continuous current)";
     const std::string cont_action = "raise the continuous torque (reduction, motor, driver) or lower the duty";
     auto set_cause = [](Check& ch, const std::string& cid, const std::string& why, const std::string& what_to_do) {
       ch.cause_id = cid;
@@ -408,7 +403,7 @@ MotorVerdict motor_verdict(const Model& model, const std::vector<Actuator>& act,
       c.inputs = {q_("kp", v.gains.kp, "1/s^2"), q_("kd", v.gains.kd, "1/s"), q_("saturated share", satf, "")};
     }
     c.notes.push_back("governing trajectory: " + err_run);
-    if (satf > 0) c.notes.push_back("commands clipped during " + fmt(100 * satf, 3) + " % of " + satf_run);
+    if (satf > 0) c.notes.push_back("commands clipped during " + format_g(100 * satf, 3) + " % of " + satf_run);
     v.checks.push_back(c);
 
     const double w_rms = envelope_speed_at(a, rms_tau);
@@ -419,8 +414,8 @@ MotorVerdict motor_verdict(const Model& model, const std::vector<Actuator>& act,
     c.inputs = {q_("τ_rms", rms_tau, "N*m"), q_("no-load speed", w_nl * kRpm, "rpm")};
     // Below the requirement even unloaded: every joint on this actuator fails for one reason.
     if (w_nl < req.min_output_speed)
-      set_cause(c, "motor.no_load_speed", "no-load output speed " + fmt(w_nl * kRpm, 4) + " rpm is below the required " +
-                                              fmt(req.min_output_speed * kRpm, 4) + " rpm, whatever the load",
+      set_cause(c, "motor.no_load_speed", "no-load output speed " + format_g(w_nl * kRpm, 4) + " rpm is below the required " +
+                                              format_g(req.min_output_speed * kRpm, 4) + " rpm, whatever the load",
                 "raise the no-load output speed: higher supply voltage, lower reduction or a faster motor");
     v.checks.push_back(c);
   }
@@ -442,13 +437,13 @@ MotorVerdict run_motor_verdict(const BuiltRobot& b, const DynamicsSpec& spec, co
   MotorVerdict v = motor_verdict(b.model, b.actuators, spec, requirements, options);
   v.belt_reduction_source = b.belt_reduction_source;
   v.inertia_source = extracted_inertials ? "mass-properties extractor" : "design robot.bodies (fallback values)";
-  v.notes.push_back("belt reduction " + fmt(b.belt_reduction, 5) + " from " + b.belt_reduction_source);
+  v.notes.push_back("belt reduction " + format_g(b.belt_reduction, 5) + " from " + b.belt_reduction_source);
   v.notes.push_back("body inertials from " + v.inertia_source);
   // (When the reduction is the fallback's own, the two agree and nothing is said.)
   if (!spec.motor.belt_stages.empty()) {
     const double fb = fallback_belt_reduction(spec.motor);
     if (std::abs(fb - b.belt_reduction) > 1e-9 * b.belt_reduction)
-      v.notes.push_back("motor.belt_stages gives a reduction of " + fmt(fb, 5) +
+      v.notes.push_back("motor.belt_stages gives a reduction of " + format_g(fb, 5) +
                         ", which differs from the transmission section's; the transmission section is used");
   }
   if (spec.control.type == "joint_pd")
@@ -464,8 +459,8 @@ MotorVerdict run_motor_verdict(const BuiltRobot& b, const DynamicsSpec& spec, co
     const double x = a.motor.pole_pairs * w_m * (a.motor.inductance / std::sqrt(3.0)) * a.driver.current_limit;
     v.notes.push_back("brushless motor " + a.motor.name + ": modelled as its q-axis DC equivalent (V_bus >= √3 R_ph i_q + "
                       "ke ω, τ = kt i_q, i_d = 0); the neglected d-axis voltage p ω L_ph i_q at no-load speed and the "
-                      "peak current is " + fmt(x, 3) + " V against a phase voltage limit of " +
-                      fmt((a.driver.supply_voltage - a.driver.drop_offset) / std::sqrt(3.0), 3) + " V");
+                      "peak current is " + format_g(x, 3) + " V against a phase voltage limit of " +
+                      format_g((a.driver.supply_voltage - a.driver.drop_offset) / std::sqrt(3.0), 3) + " V");
     break;
   }
   v.notes.push_back("the model pins the base body (" + spec.robot.base_body + ") only: in every trajectory the "
@@ -473,10 +468,10 @@ MotorVerdict run_motor_verdict(const BuiltRobot& b, const DynamicsSpec& spec, co
                     "robot (single support, a worst case for motions a real robot would do in double support)");
   if (!v.actuators.empty()) {
     const Actuator& a = v.actuators[0];
-    v.notes.push_back("required output speed " + fmt(requirements.min_output_speed * kRpm, 4) + " rpm: with the belt reduction " +
-                      fmt(b.belt_reduction, 4) + " it needs " + fmt(requirements.min_output_speed * kRpm * b.belt_reduction, 4) +
+    v.notes.push_back("required output speed " + format_g(requirements.min_output_speed * kRpm, 4) + " rpm: with the belt reduction " +
+                      format_g(b.belt_reduction, 4) + " it needs " + format_g(requirements.min_output_speed * kRpm * b.belt_reduction, 4) +
                       " rpm at the gear motor; this motor's no-load joint speed at the supply is " +
-                      fmt(no_load_joint_speed(a) * kRpm, 4) + " rpm");
+                      format_g(no_load_joint_speed(a) * kRpm, 4) + " rpm");
   }
   return v;
 }

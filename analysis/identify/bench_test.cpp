@@ -7,6 +7,7 @@
 
 #include "analysis/dynamics/crba.hpp"
 #include "analysis/dynamics/motors.hpp"
+#include "core/format.hpp"
 #include "core/input_error.hpp"
 
 namespace blue::identify {
@@ -20,12 +21,6 @@ namespace {
 
 constexpr double kDeg = 180.0 / M_PI;
 
-std::string num(double v, int prec = 4) {
-  std::ostringstream s;
-  s.precision(prec);
-  s << v;
-  return s.str();
-}
 
 // The bridge follows the command V while it can, else it is fully on (as simulate.cpp).
 double bridge_current(const Actuator& a, double V, double emf) {
@@ -172,8 +167,8 @@ BenchSetup make_bench_setup(const dynamics::BuiltRobot& robot, const dynamics::D
       for (double q : c.q) mean += q, lo = std::min(lo, q), hi = std::max(hi, q);
       mean /= c.q.size();
       s.hold[i] = mean;
-      std::string note = c.joint + " held at its mean logged angle " + num(mean * kDeg) + " deg (" + c.column +
-                         " spans " + num(lo * kDeg) + " to " + num(hi * kDeg) + " deg)";
+      std::string note = c.joint + " held at its mean logged angle " + format_g(mean * kDeg) + " deg (" + c.column +
+                         " spans " + format_g(lo * kDeg) + " to " + format_g(hi * kDeg) + " deg)";
       if (hi - lo > 1.0 / kDeg) note += "; it moved more than 1 deg, which the bench model (held joints) does not follow";
       s.notes.push_back(note);
     }
@@ -183,7 +178,7 @@ BenchSetup make_bench_setup(const dynamics::BuiltRobot& robot, const dynamics::D
     if (i == s.joint) continue;
     bool logged = false;
     for (const AngleColumn& c : log.other) logged = logged || c.joint == s.model.joint_names[i];
-    if (!logged) held += (held.empty() ? "" : ", ") + s.model.joint_names[i] + " " + num(s.hold[i] * kDeg) + " deg";
+    if (!logged) held += (held.empty() ? "" : ", ") + s.model.joint_names[i] + " " + format_g(s.hold[i] * kDeg) + " deg";
   }
   if (!held.empty()) s.notes.push_back("held at the design's standing angles (robot.standing): " + held);
   s.design.damping = s.model.damping[s.joint];

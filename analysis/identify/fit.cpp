@@ -7,6 +7,7 @@
 #include <cmath>
 #include <sstream>
 
+#include "core/format.hpp"
 #include "core/input_error.hpp"
 
 namespace blue::identify {
@@ -16,12 +17,6 @@ namespace {
 constexpr double kDeg = 180.0 / M_PI;
 constexpr double kExcitedRelStd = 0.2;  // std below 20 % of the reference magnitude: identified
 
-std::string num(double v, int prec = 4) {
-  std::ostringstream s;
-  s.precision(prec);
-  s << v;
-  return s.str();
-}
 
 double& field(JointParameters& p, Parameter k) {
   switch (k) {
@@ -294,12 +289,12 @@ FitResult fit_bench(const BenchSetup& setup, const BenchLog& log, const std::vec
       else if (!std::isfinite(e.std))
         e.note += "the simulated angle does not change with it independently of the others";
       else
-        e.note += "std " + num(e.std, 3) + " " + unit + " is more than 20 % of " + num(ref, 3) + " " + unit;
-      e.note += "); the design's value " + num(e.design, 4) + " " + unit + " is kept";
+        e.note += "std " + format_g(e.std, 3) + " " + unit + " is more than 20 % of " + format_g(ref, 3) + " " + unit;
+      e.note += "); the design's value " + format_g(e.design, 4) + " " + unit + " is kept";
       field(r.fitted, params[i]) = e.design;
       reset = true;
     } else if (e.at_bound) {
-      e.note = "on the bound of the search [" + num(e.lower, 3) + ", " + num(e.upper, 3) + "] " + unit;
+      e.note = "on the bound of the search [" + format_g(e.lower, 3) + ", " + format_g(e.upper, 3) + "] " + unit;
     }
     r.estimates.push_back(e);
   }
@@ -316,19 +311,19 @@ FitResult fit_bench(const BenchSetup& setup, const BenchLog& log, const std::vec
         const double c = cov(a, b) / std::sqrt(cov(a, a) * cov(b, b));
         if (std::abs(c) > 0.95)
           r.notes.push_back(std::string(parameter_name(params[a])) + " and " + parameter_name(params[b]) +
-                            " are strongly correlated in this log (" + num(c, 3) +
+                            " are strongly correlated in this log (" + format_g(c, 3) +
                             "): their combined effect is determined better than either");
       }
   if (std::isfinite(res) && r.rms_after > 3.0 * res / std::sqrt(12.0))
-    r.notes.push_back("the residual RMS after the fit, " + num(r.rms_after * kDeg, 3) + " deg, is " +
-                      num(r.rms_after / (res / std::sqrt(12.0)), 3) +
+    r.notes.push_back("the residual RMS after the fit, " + format_g(r.rms_after * kDeg, 3) + " deg, is " +
+                      format_g(r.rms_after / (res / std::sqrt(12.0)), 3) +
                       " times the encoder's quantization noise: the model misses something the fitted parameters "
                       "cannot capture (link inertias, the held joints, the motor model), and the estimates absorb it; "
                       "read them with care");
   r.notes.push_back("the start of the run (angle within one encoder step of the first row, speed) is fitted with the "
-                    "parameters: " + num((start.q - obj.start0.q) * kDeg, 3) + " deg and " +
-                    num((start.v - obj.start0.v) * kDeg, 3) + " deg/s from the first row's estimate");
-  r.notes.push_back("std: Gauss-Newton approximation at the optimum with σ = " + num(std::sqrt(sigma2) * kDeg, 3) +
+                    "parameters: " + format_g((start.q - obj.start0.q) * kDeg, 3) + " deg and " +
+                    format_g((start.v - obj.start0.v) * kDeg, 3) + " deg/s from the first row's estimate");
+  r.notes.push_back("std: Gauss-Newton approximation at the optimum with σ = " + format_g(std::sqrt(sigma2) * kDeg, 3) +
                     " deg per row (residual RMS, at least the encoder quantization step/√12); residuals are treated "
                     "as independent, so it is a lower bound");
   if (log.input == BenchInput::reference) {

@@ -9,6 +9,7 @@
 
 #include "analysis/design/design_node.hpp"
 #include "core/check_json.hpp"
+#include "core/format.hpp"
 #include "core/input_error.hpp"
 #include "meshes/io/read_mesh.hpp"
 #include "meshes/primitives/primitives.hpp"
@@ -20,13 +21,6 @@ namespace d = units::dim;
 using design::Bound;
 using design::DesignNode;
 
-std::string g4(double v) {
-  std::ostringstream s;
-  s.precision(4);
-  s << v;
-  return s.str();
-}
-std::string mm(double v) { return g4(v * 1e3); }
 
 Eigen::Vector3d vec3(const DesignNode& n, const std::string& key, const units::Dimension& dim) {
   const auto v = n.quantity_list(key, dim, Bound::any);
@@ -121,17 +115,17 @@ PrintSettings parse_print(const DesignNode& part, const PrintSettings& defaults)
 }  // namespace
 
 std::string SolidSpec::describe() const {
-  if (shape == "box") return "box " + mm(size.x()) + " x " + mm(size.y()) + " x " + mm(size.z()) + " mm";
-  if (shape == "cylinder") return "cylinder d " + mm(diameter) + " x " + mm(length) + " mm";
-  if (shape == "tube") return "tube d " + mm(diameter) + "/" + mm(inner_diameter) + " x " + mm(length) + " mm";
-  if (shape == "sphere") return "sphere d " + mm(diameter) + " mm";
+  if (shape == "box") return "box " + format_g(size.x() * 1e3) + " x " + format_g(size.y() * 1e3) + " x " + format_g(size.z() * 1e3) + " mm";
+  if (shape == "cylinder") return "cylinder d " + format_g(diameter * 1e3) + " x " + format_g(length * 1e3) + " mm";
+  if (shape == "tube") return "tube d " + format_g(diameter * 1e3) + "/" + format_g(inner_diameter * 1e3) + " x " + format_g(length * 1e3) + " mm";
+  if (shape == "sphere") return "sphere d " + format_g(diameter * 1e3) + " mm";
   if (shape == "extrusion") {
     Eigen::Vector2d lo = outline.front(), hi = outline.front();
     for (const auto& p : outline) {
       lo = lo.cwiseMin(p);
       hi = hi.cwiseMax(p);
     }
-    return "extrusion " + mm(hi.x() - lo.x()) + " x " + mm(hi.y() - lo.y()) + " x " + mm(length) + " mm, " +
+    return "extrusion " + format_g((hi.x() - lo.x()) * 1e3) + " x " + format_g((hi.y() - lo.y()) * 1e3) + " x " + format_g(length * 1e3) + " mm, " +
            std::to_string(holes.size()) + " holes";
   }
   return "point mass";
@@ -358,10 +352,10 @@ PartResult compute_part(const PartSpec& part, const BodiesSpec& spec, const std:
     own = scaled_to_mass(own, *part.measured_mass);
     r.measured_mass = part.measured_mass;
     const double ratio = *part.measured_mass / r.modelled_mass;
-    r.notes.push_back("measured mass " + g4(*part.measured_mass * 1e3) + " g vs modelled " + g4(r.modelled_mass * 1e3) +
-                      " g: inertia scaled by " + g4(ratio));
+    r.notes.push_back("measured mass " + format_g(*part.measured_mass * 1e3) + " g vs modelled " + format_g(r.modelled_mass * 1e3) +
+                      " g: inertia scaled by " + format_g(ratio));
     if (ratio > 1.5 || ratio < 0.67)
-      r.warnings.push_back(label + ": measured mass is " + g4(ratio) + " x the modelled mass (wrong material, infill or units?)");
+      r.warnings.push_back(label + ": measured mass is " + format_g(ratio) + " x the modelled mass (wrong material, infill or units?)");
   }
   r.mp = transformed(own, X_LP);
   return r;

@@ -5,15 +5,11 @@
 #include <cstdio>
 
 #include "analysis/dynamics/spec.hpp"
+#include "core/format.hpp"
 #include "core/input_error.hpp"
 
 namespace blue::mass {
 namespace {
-std::string mm(double m) {
-  char b[32];
-  std::snprintf(b, sizeof b, "%.4g mm", m * 1e3);
-  return b;
-}
 }  // namespace
 
 std::vector<std::string> check_bodies_fit_links(const MassResult& mass, const dynamics::DynamicsSpec& spec,
@@ -25,9 +21,9 @@ std::vector<std::string> check_bodies_fit_links(const MassResult& mass, const dy
     // The link: the next joint's axis (a of frame i), or the tool point for the last body.
     const bool last = b.frame == static_cast<int>(joints.size());
     const double L = last ? spec.robot.p_tool.x() : joints[b.frame].dh.a;
-    const std::string link = last ? "robot.tool (" + spec.robot.tool_name + ", x = " + mm(L) + ")"
+    const std::string link = last ? "robot.tool (" + spec.robot.tool_name + ", x = " + (format_g(L * 1e3) + " mm") + ")"
                                   : "robot.joints[" + std::to_string(b.frame) + "] " + joints[b.frame].name +
-                                        ", a = " + mm(L);
+                                        ", a = " + (format_g(L * 1e3) + " mm");
     if (!(L > 1e-3)) continue;  // no length along x to fit (an axis offset along z only)
     double xmax = -INFINITY, xmin = INFINITY;
     const PartResult* far = &b.parts.front();
@@ -50,17 +46,17 @@ std::vector<std::string> check_bodies_fit_links(const MassResult& mass, const dy
     const std::string hint = "; write the parts' poses from robot.dimensions (e.g. `femur - 40 mm`) so that they "
                              "follow the link";
     if (xmax < L - reach)
-      throw InputError(far->where + ": " + body + ": its parts reach x = " + mm(xmax) + " in the link frame, but its link is " +
-                       mm(L) + " long (" + link + "): the body stops " + mm(L - xmax) +
+      throw InputError(far->where + ": " + body + ": its parts reach x = " + (format_g(xmax * 1e3) + " mm") + " in the link frame, but its link is " +
+                       (format_g(L * 1e3) + " mm") + " long (" + link + "): the body stops " + (format_g((L - xmax) * 1e3) + " mm") +
                        " short of the joint it carries" + hint);
     if (xmax > L + over)
-      throw InputError(far->where + ": " + body + ": part '" + far->name + "' reaches x = " + mm(xmax) +
-                       ", more than " + mm(over) + " past the end of its link (" + link + ")" + hint);
+      throw InputError(far->where + ": " + body + ": part '" + far->name + "' reaches x = " + (format_g(xmax * 1e3) + " mm") +
+                       ", more than " + (format_g(over * 1e3) + " mm") + " past the end of its link (" + link + ")" + hint);
     if (xmin < -over)
-      throw InputError(near->where + ": " + body + ": part '" + near->name + "' reaches x = " + mm(xmin) +
-                       ", more than " + mm(over) + " behind the joint that moves the body (" + link + ")" + hint);
+      throw InputError(near->where + ": " + body + ": part '" + near->name + "' reaches x = " + (format_g(xmin * 1e3) + " mm") +
+                       ", more than " + (format_g(over * 1e3) + " mm") + " behind the joint that moves the body (" + link + ")" + hint);
     if (xmax < L - reach / 2)
-      warnings.push_back(body + ": its parts span x = " + mm(xmin) + " to " + mm(xmax) + " for a link of " + mm(L) +
+      warnings.push_back(body + ": its parts span x = " + (format_g(xmin * 1e3) + " mm") + " to " + (format_g(xmax * 1e3) + " mm") + " for a link of " + (format_g(L * 1e3) + " mm") +
                          " (" + link + "): check that they follow the link");
   }
   return warnings;

@@ -6,6 +6,7 @@
 #include <cmath>
 #include <sstream>
 
+#include "core/format.hpp"
 #include "core/input_error.hpp"
 
 namespace blue::mass {
@@ -23,12 +24,6 @@ Eigen::Matrix3d steiner(double m, const Eigen::Vector3d& d) {
 
 Eigen::Matrix3d symmetrized(const Eigen::Matrix3d& I) { return 0.5 * (I + I.transpose()); }
 
-std::string g4(double v) {
-  std::ostringstream s;
-  s.precision(4);
-  s << v;
-  return s.str();
-}
 
 void ensure_finite_mp(const MassProperties& mp, const char* stage) {
   ensure_finite(mp.mass, stage, "mass");
@@ -148,7 +143,7 @@ MassProperties weighted_sum(const std::vector<MassProperties>& parts, const std:
     out.volume += weights[i] * parts[i].volume;
     out.area += weights[i] * parts[i].area;
   }
-  if (!(out.mass > 0)) throw ComputationError("mass combination: total mass " + g4(out.mass) + " kg is not > 0");
+  if (!(out.mass > 0)) throw ComputationError("mass combination: total mass " + format_g(out.mass) + " kg is not > 0");
   out.com = first / out.mass;
   // Parallel-axis theorem: each inertia moved from its own COM to the combined COM.
   for (std::size_t i = 0; i < parts.size(); ++i)
@@ -253,15 +248,15 @@ MassProperties point_mass(double mass) {
 std::vector<std::string> plausibility_warnings(const std::string& what, double max_extent, double mass) {
   std::vector<std::string> w;
   if (max_extent > 2.0)
-    w.push_back(what + ": largest extent " + g4(max_extent) +
+    w.push_back(what + ": largest extent " + format_g(max_extent) +
                 " m is implausible for a robot part (a mesh in millimetres read as metres? use units mm)");
   else if (max_extent > 0 && max_extent < 2e-3)
-    w.push_back(what + ": largest extent " + g4(max_extent * 1e3) +
+    w.push_back(what + ": largest extent " + format_g(max_extent * 1e3) +
                 " mm is implausible for a robot part (a mesh in metres read as millimetres? use units m)");
   if (mass > 20.0)
-    w.push_back(what + ": mass " + g4(mass) + " kg is implausible for a robot part (unit slip in the mesh or the density?)");
+    w.push_back(what + ": mass " + format_g(mass) + " kg is implausible for a robot part (unit slip in the mesh or the density?)");
   else if (mass > 0 && mass < 1e-4)
-    w.push_back(what + ": mass " + g4(mass * 1e3) + " g is implausible for a robot part (unit slip in the mesh or the density?)");
+    w.push_back(what + ": mass " + format_g(mass * 1e3) + " g is implausible for a robot part (unit slip in the mesh or the density?)");
   return w;
 }
 
@@ -272,9 +267,9 @@ std::string inertia_problem(const Eigen::Matrix3d& inertia) {
   if ((inertia - inertia.transpose()).cwiseAbs().maxCoeff() > 1e-9 * scale) return "inertia tensor is not symmetric";
   const Eigen::Vector3d e = Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d>(S, Eigen::EigenvaluesOnly).eigenvalues();
   const double tol = 1e-9 * scale;
-  if (e.minCoeff() < -tol) return "principal moment " + g4(e.minCoeff()) + " kg*m^2 < 0";
+  if (e.minCoeff() < -tol) return "principal moment " + format_g(e.minCoeff()) + " kg*m^2 < 0";
   if (e[2] > e[0] + e[1] + tol)
-    return "principal moments " + g4(e[0]) + ", " + g4(e[1]) + ", " + g4(e[2]) +
+    return "principal moments " + format_g(e[0]) + ", " + format_g(e[1]) + ", " + format_g(e[2]) +
            " kg*m^2 violate the triangle inequality (largest > sum of the other two)";
   return "";
 }

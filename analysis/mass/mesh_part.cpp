@@ -3,6 +3,7 @@
 
 #include <sstream>
 
+#include "core/format.hpp"
 #include "core/input_error.hpp"
 
 namespace blue::mass {
@@ -14,12 +15,6 @@ std::string join(const std::vector<std::string>& v, const char* sep = "; ") {
   return s;
 }
 
-std::string g4(double v) {
-  std::ostringstream s;
-  s.precision(4);
-  s << v;
-  return s.str();
-}
 
 // Usable for volume as is (possibly after flipping every face).
 bool usable(const meshes::MeshCheck& c) {
@@ -35,8 +30,8 @@ MassProperties printed_mass_properties(const meshes::TriangleMesh& mesh, double 
   const MassProperties solid = mesh_mass_properties(mesh, density);
   if (print.infill == 1.0) return solid;
   if (!print.shell_model) {
-    notes.push_back("FDM effective density: rho x infill = " + g4(density) + " x " + g4(print.infill) + " = " +
-                    g4(density * print.infill) + " kg/m^3, uniform");
+    notes.push_back("FDM effective density: rho x infill = " + format_g(density) + " x " + format_g(print.infill) + " = " +
+                    format_g(density * print.infill) + " kg/m^3, uniform");
     MassProperties mp = solid;
     mp.mass *= print.infill;
     mp.inertia_com *= print.infill;
@@ -45,16 +40,16 @@ MassProperties printed_mass_properties(const meshes::TriangleMesh& mesh, double 
   const MassProperties shell =
       shell_mass_properties(mesh, density, print.wall_thickness, print.top_bottom_thickness, print.build_direction);
   if (shell.mass >= solid.mass) {
-    notes.push_back("FDM shell model: skin volume " + g4(shell.volume) + " m^3 >= part volume " + g4(solid.volume) +
+    notes.push_back("FDM shell model: skin volume " + format_g(shell.volume) + " m^3 >= part volume " + format_g(solid.volume) +
                     " m^3: part taken as solid");
     return solid;
   }
   MassProperties mp = weighted_sum({solid, shell}, {print.infill, 1.0 - print.infill});
   mp.volume = solid.volume;
   mp.area = solid.area;
-  notes.push_back("FDM shell model: walls " + g4(print.wall_thickness * 1e3) + " mm, top/bottom " +
-                  g4(print.top_bottom_thickness * 1e3) + " mm solid (skin " + g4(100 * shell.volume / solid.volume) +
-                  " % of the volume), core at " + g4(100 * print.infill) + " % infill");
+  notes.push_back("FDM shell model: walls " + format_g(print.wall_thickness * 1e3) + " mm, top/bottom " +
+                  format_g(print.top_bottom_thickness * 1e3) + " mm solid (skin " + format_g(100 * shell.volume / solid.volume) +
+                  " % of the volume), core at " + format_g(100 * print.infill) + " % infill");
   if (shell.volume > 0.5 * solid.volume)
     notes.push_back("FDM shell model: the skin is more than half the part; the first-order skin model is rough here");
   return mp;
@@ -93,7 +88,7 @@ MeshPartResult mesh_part_mass(meshes::TriangleMesh mesh, const std::string& name
                            used.nested_shells == 0 && used.inverted_shells == 0;
     if (!usable(used) && !ok_but_si)
       throw InputError(name + ": still not a closed solid after repair: " + join(used.problems) +
-                       (r.weld ? " (after a weld within " + g4(r.weld->tolerance) + " m that merged " +
+                       (r.weld ? " (after a weld within " + format_g(r.weld->tolerance) + " m that merged " +
                                      std::to_string(r.weld->merged_vertices) + " vertices: a larger --weld may close seams)"
                                : std::string()) +
                        " (holes are not filled automatically: fix the mesh in CAD)");

@@ -6,6 +6,7 @@
 #include <sstream>
 
 #include "analysis/materials/strength_validity.hpp"
+#include "core/format.hpp"
 #include "core/input_error.hpp"
 #include "analysis/shaft/marin.hpp"
 
@@ -13,11 +14,6 @@ namespace blue::shaft {
 namespace {
 constexpr double kRpm = 2.0 * 3.14159265358979323846 / 60.0;
 
-std::string mm(double x) {
-  std::ostringstream o;
-  o << std::round(x * 1e5) / 1e2 << " mm";
-  return o.str();
-}
 std::string fixed(double v, int d) {
   std::ostringstream o;
   o.setf(std::ios::fixed);
@@ -52,7 +48,7 @@ void notch_factors(const ShaftSpec& spec, const NotchSpec& nt, double small_d, d
   double kt = 1, kts = 1;
   if (nt.kind == "shoulder") {
     if (std::isnan(nt.kt) || std::isnan(nt.kts)) {
-      if (!(big_d > small_d)) throw InputError(spec.name + ".notches: shoulder at " + mm(nt.position) +
+      if (!(big_d > small_d)) throw InputError(spec.name + ".notches: shoulder at " + (format_g(std::round(nt.position * 1e5) / 1e2, 6) + " mm") +
                                                " is not at a change of diameter");
       const ShoulderKt k = shoulder_fillet_kt(big_d, small_d, nt.fillet_radius);
       kt = k.kt;
@@ -75,10 +71,10 @@ void notch_factors(const ShaftSpec& spec, const NotchSpec& nt, double small_d, d
       q = notch_sensitivity(spec.material.ultimate_strength, nt.fillet_radius, false);
       qs = notch_sensitivity(spec.material.ultimate_strength, nt.fillet_radius, true);
     } catch (const InputError& e) {
-      notes.push_back(spec.name + ": notch at " + mm(nt.position) + ": q = 1 (" + e.what() + ")");
+      notes.push_back(spec.name + ": notch at " + (format_g(std::round(nt.position * 1e5) / 1e2, 6) + " mm") + ": q = 1 (" + e.what() + ")");
     }
   } else {
-    notes.push_back(spec.name + ": notch at " + mm(nt.position) + ": notch sensitivity q = 1 (Kf = Kt), " +
+    notes.push_back(spec.name + ": notch at " + (format_g(std::round(nt.position * 1e5) / 1e2, 6) + " mm") + ": notch sensitivity q = 1 (Kf = Kt), " +
                     (spec.material.printed ? "no notch-sensitivity data for printed polymers"
                                            : "no fillet radius given"));
   }
@@ -139,22 +135,22 @@ ShaftResult check_shaft(const ShaftSpec& spec, const std::vector<PulleyLoad>& lo
   std::vector<Where> at;
   for (std::size_t i = 0; i + 1 < m.segments.size(); ++i) {
     const double x = m.segments[i].end;
-    at.push_back({x, false, "step at " + mm(x) + " (left side)"});
-    at.push_back({x, true, "step at " + mm(x) + " (right side)"});
+    at.push_back({x, false, "step at " + (format_g(std::round(x * 1e5) / 1e2, 6) + " mm") + " (left side)"});
+    at.push_back({x, true, "step at " + (format_g(std::round(x * 1e5) / 1e2, 6) + " mm") + " (right side)"});
   }
   for (const auto& nt : spec.notches) {
     // A notch belongs to the smaller of the two adjacent sections.
     const ShaftSegment& l = segment_at(m, nt.position, false);
     const ShaftSegment& rr = segment_at(m, nt.position, true);
-    at.push_back({nt.position, rr.diameter < l.diameter, nt.kind + " at " + mm(nt.position)});
+    at.push_back({nt.position, rr.diameter < l.diameter, nt.kind + " at " + (format_g(std::round(nt.position * 1e5) / 1e2, 6) + " mm")});
   }
-  for (const auto& p : spec.pulleys) at.push_back({p.position, true, p.stage + " " + p.side + " pulley at " + mm(p.position)});
-  at.push_back({m.bearing_a, true, "bearing A at " + mm(m.bearing_a)});
-  at.push_back({m.bearing_b, false, "bearing B at " + mm(m.bearing_b)});
+  for (const auto& p : spec.pulleys) at.push_back({p.position, true, p.stage + " " + p.side + " pulley at " + (format_g(std::round(p.position * 1e5) / 1e2, 6) + " mm")});
+  at.push_back({m.bearing_a, true, "bearing A at " + (format_g(std::round(m.bearing_a * 1e5) / 1e2, 6) + " mm")});
+  at.push_back({m.bearing_b, false, "bearing B at " + (format_g(std::round(m.bearing_b * 1e5) / 1e2, 6) + " mm")});
   {
     const auto it = std::max_element(r.response.moment.begin(), r.response.moment.end());
     const double x = r.response.x[static_cast<std::size_t>(it - r.response.moment.begin())];
-    at.push_back({x, true, "largest moment at " + mm(x)});
+    at.push_back({x, true, "largest moment at " + (format_g(std::round(x * 1e5) / 1e2, 6) + " mm")});
   }
 
   const double max_moment = *std::max_element(r.response.moment.begin(), r.response.moment.end());

@@ -4,6 +4,7 @@
 #include <cstdio>
 
 #include "analysis/design/design_node.hpp"
+#include "core/format.hpp"
 #include "core/input_error.hpp"
 
 namespace blue::analysis {
@@ -35,11 +36,6 @@ void parse_direction(const design::DesignNode& ld, ShinLoadCase& c) {
   c.direction_z = z / norm;
 }
 
-std::string mm(double m) {
-  char b[48];
-  std::snprintf(b, sizeof b, "%.6g mm", m * 1e3);
-  return b;
-}
 
 }  // namespace
 
@@ -66,9 +62,9 @@ ShinSpec parse_shin(const design::DesignNode& n, const std::map<std::string, Mat
   for (const ShinHole* h : {&s.upper_hole, &s.lower_hole}) {
     const double r = h->diameter / 2 + s.ring_width;
     if (h->x - r < 0 || h->x + r > s.width || h->y - r < 0 || h->y + r > s.length)
-      throw InputError(holes.child(h->name).where() + ": hole of diameter " + mm(h->diameter) + " with its " +
-                       mm(s.ring_width) + " ring at (" + mm(h->x) + ", " + mm(h->y) +
-                       ") lies outside the domain " + mm(s.width) + " x " + mm(s.length));
+      throw InputError(holes.child(h->name).where() + ": hole of diameter " + (format_g(h->diameter * 1e3, 6) + " mm") + " with its " +
+                       (format_g(s.ring_width * 1e3, 6) + " mm") + " ring at (" + (format_g(h->x * 1e3, 6) + " mm") + ", " + (format_g(h->y * 1e3, 6) + " mm") +
+                       ") lies outside the domain " + (format_g(s.width * 1e3, 6) + " mm") + " x " + (format_g(s.length * 1e3, 6) + " mm"));
   }
   {
     const double dx = s.upper_hole.x - s.lower_hole.x, dy = s.upper_hole.y - s.lower_hole.y;

@@ -4,15 +4,11 @@
 #include <cstdio>
 #include <sstream>
 
+#include "core/format.hpp"
 #include "core/input_error.hpp"
 
 namespace blue::stress {
 namespace {
-std::string g4(double v) {
-  char b[32];
-  std::snprintf(b, sizeof b, "%.4g", v);
-  return b;
-}
 std::string fixed(double v, int d) {
   std::ostringstream o;
   o.setf(std::ios::fixed);
@@ -146,11 +142,11 @@ PrintedPartsResult run_printed_part_checks(const PrintedPartsSpec& spec, const B
       PartSection mm = s, cm = s;
       mm.bending_lever = s.bending_lever * 1e-3;
       cm.bending_lever = s.bending_lever * 1e-2;
-      c.notes.push_back("warning: implausible input: bending lever L = " + g4(s.bending_lever) + " m is " +
+      c.notes.push_back("warning: implausible input: bending lever L = " + format_g(s.bending_lever) + " m is " +
                         fixed(s.bending_lever / size, 0) + " times the section's size Z^(1/3) = " +
-                        fixed(size * 1e3, 2) + " mm; a likely unit slip: read as " + g4(s.bending_lever) +
+                        fixed(size * 1e3, 2) + " mm; a likely unit slip: read as " + format_g(s.bending_lever) +
                         " mm it gives an allowable force of " + fixed(allowable_force(mm).force, 1) + " N, as " +
-                        g4(s.bending_lever * 10) + " mm (cm written as m) " + fixed(allowable_force(cm).force, 1) +
+                        format_g(s.bending_lever * 10) + " mm (cm written as m) " + fixed(allowable_force(cm).force, 1) +
                         " N");
     }
     if (p.material) {

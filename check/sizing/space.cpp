@@ -11,6 +11,7 @@
 
 #include "analysis/belt/belt_solve.hpp"
 #include "analysis/dynamics/actuator.hpp"
+#include "core/format.hpp"
 #include "core/input_error.hpp"
 #include "core/text.hpp"
 #include "core/units.hpp"
@@ -43,12 +44,6 @@ bool split_number(const std::string& text, double& number, std::string& unit) {
   return true;
 }
 
-std::string number_text(double v) {
-  std::ostringstream s;
-  s.precision(6);
-  s << v;
-  return s.str();
-}
 
 // FROM:TO:STEP with one unit, as the list of its values ("1 A", "1.5 A", ...).
 std::vector<std::string> expand_range(const std::string& text, const std::string& where) {
@@ -63,7 +58,7 @@ std::vector<std::string> expand_range(const std::string& text, const std::string
   const double n = std::floor((b - a) / s + 1e-9);
   if (n > 1000) throw InputError(where + ": more than 1000 values in the range; take a larger STEP");
   std::vector<std::string> out;
-  for (int k = 0; k <= static_cast<int>(n); ++k) out.push_back(number_text(a + k * s) + (ua.empty() ? "" : " " + ua));
+  for (int k = 0; k <= static_cast<int>(n); ++k) out.push_back(format_g(a + k * s, 6) + (ua.empty() ? "" : " " + ua));
   return out;
 }
 
@@ -92,12 +87,12 @@ Variable motor_variable(const design::Design& d, const YAML::Node& root, bool al
     v.paths = {"motor.model", "driver.supply_voltage"};
     v.why = "every catalogue gear motor at its rated voltage (analysis/dynamics/actuator.cpp; blue motors --list)";
     for (const auto& m : dynamics::motor_catalogue())
-      add_unique(v.values, {m.name, number_text(m.rated_voltage) + " V"});
+      add_unique(v.values, {m.name, format_g(m.rated_voltage, 6) + " V"});
     return v;
   }
   v.paths = {"motor.model"};
   const double volts = d.dynamics ? d.dynamics->driver.supply_voltage : 12.0;
-  v.why = "catalogue gear motors rated at the design's " + number_text(volts) +
+  v.why = "catalogue gear motors rated at the design's " + format_g(volts, 6) +
           " V supply (analysis/dynamics/actuator.cpp; blue motors --list)";
   if (!current.empty() && current != "custom") v.values.push_back({current});
   for (const auto& m : dynamics::motor_catalogue())

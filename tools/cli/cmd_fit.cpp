@@ -12,6 +12,7 @@
 #include <sstream>
 
 #include "core/atomic_file.hpp"
+#include "core/format.hpp"
 #include "core/output_folder.hpp"
 #include "analysis/dynamics/motors.hpp"
 #include "analysis/identify/fit.hpp"
@@ -39,7 +40,6 @@ std::string today_utc() {
   return buf;
 }
 
-std::string g(double v, int prec = 4) { return fmt::format("{:.{}g}", v, prec); }
 
 nlohmann::json to_json(const id::BenchFit& f, const std::string& fitted_path) {
   nlohmann::json j = identify::bench_fit_json(f);  // the same document as results.json's bench_tests
@@ -52,11 +52,11 @@ void print_text(const id::BenchFit& f, const std::string& fitted_path, double se
   const id::BenchLog& log = f.log;
   std::ostringstream o;
   const double res = log.resolution();
-  o << "Bench log " << log.file << ": " << log.rows() << " rows over " << g(log.duration()) << " s, mean rate "
-    << g(log.mean_rate()) << " Hz (intervals " << g(log.min_interval() * 1e3) << " to " << g(log.max_interval() * 1e3)
+  o << "Bench log " << log.file << ": " << log.rows() << " rows over " << format_g(log.duration()) << " s, mean rate "
+    << format_g(log.mean_rate()) << " Hz (intervals " << format_g(log.min_interval() * 1e3) << " to " << format_g(log.max_interval() * 1e3)
     << " ms), ";
   if (std::isfinite(res))
-    o << "encoder resolution seen " << g(res * kDeg) << " deg (" << g(2 * M_PI / res, 5) << " counts/rev)\n";
+    o << "encoder resolution seen " << format_g(res * kDeg) << " deg (" << format_g(2 * M_PI / res, 5) << " counts/rev)\n";
   else
     o << "the measured angle never changes\n";
   o << "Joint " << r.joint << ", "
@@ -69,26 +69,26 @@ void print_text(const id::BenchFit& f, const std::string& fitted_path, double se
       const std::string unit = id::parameter_unit(e.parameter);
       o << "  " << fmt::format("{:<16}", id::parameter_name(e.parameter));
       if (e.excited)
-        o << "design " << g(e.design) << " -> " << g(e.value) << " +- " << g(e.std, 2) << " " << unit;
+        o << "design " << format_g(e.design) << " -> " << format_g(e.value) << " +- " << format_g(e.std, 2) << " " << unit;
       else
-        o << "not identified (design " << g(e.design) << " " << unit << " kept)";
+        o << "not identified (design " << format_g(e.design) << " " << unit << " kept)";
       if (!e.note.empty()) o << "\n    " << e.note;
       o << "\n";
     }
   }
-  o << "RMS angle error (simulated - measured): " << g(r.rms_before * kDeg) << " deg with the design's values";
-  if (!r.estimates.empty()) o << ", " << g(r.rms_after * kDeg) << " deg with the fitted values";
-  o << " (max " << g(r.max_before * kDeg) << " / " << g(r.max_after * kDeg) << " deg)\n";
+  o << "RMS angle error (simulated - measured): " << format_g(r.rms_before * kDeg) << " deg with the design's values";
+  if (!r.estimates.empty()) o << ", " << format_g(r.rms_after * kDeg) << " deg with the fitted values";
+  o << " (max " << format_g(r.max_before * kDeg) << " / " << format_g(r.max_after * kDeg) << " deg)\n";
   if (log.input == id::BenchInput::reference)
-    o << "Tracking error q - q_ref: measured RMS " << g(r.tracking_rms_measured * kDeg) << " deg (max "
-      << g(r.tracking_max_measured * kDeg) << "), simulated RMS " << g(r.tracking_rms_simulated * kDeg) << " deg (max "
-      << g(r.tracking_max_simulated * kDeg) << ")\n";
+    o << "Tracking error q - q_ref: measured RMS " << format_g(r.tracking_rms_measured * kDeg) << " deg (max "
+      << format_g(r.tracking_max_measured * kDeg) << "), simulated RMS " << format_g(r.tracking_rms_simulated * kDeg) << " deg (max "
+      << format_g(r.tracking_max_simulated * kDeg) << ")\n";
   std::vector<std::string> notes = log.notes;
   notes.insert(notes.end(), f.setup.notes.begin(), f.setup.notes.end());
   notes.insert(notes.end(), r.notes.begin(), r.notes.end());
   for (const auto& n : notes) o << "note: " << n << "\n";
   if (!fitted_path.empty()) o << "Wrote " << fitted_path << "\n";
-  o << "Run time " << g(seconds, 3) << " s\n";
+  o << "Run time " << format_g(seconds, 3) << " s\n";
   std::cout << o.str();
 }
 
