@@ -1,8 +1,8 @@
 // Stage "bench": every log of the design's `tests:` overlaid on the simulated bench test (the
 // mass stage's inertias) and fitted (analysis/identify); the values of `apply: true` entries
 // go to the motor verdict (stage "dynamics").
-//   reads  tests, robot, motor, driver, control, environment, the stages' tooth counts (the belt
-//          reduction), the design file's folder (log paths); the mass stage's bodies
+//   reads  tests, robot, motor, driver, control, environment, the stages' tooth counts and
+//          efficiencies (the belt reduction and η), the design file's folder (log paths); the mass stage's bodies
 //   writes Run::bench
 #include <filesystem>
 
@@ -52,7 +52,8 @@ void stage_bench(Context& ctx, StageRecord& rec) {
 
 const Stage kBenchStage{"bench", "Bench tests: logs overlaid on the simulated bench test, parameters fitted",
                         /*reads=*/{"tests", "robot", "motor", "driver", "control", "environment",
-                                   "transmission.stages.*.driver_teeth", "transmission.stages.*.driven_teeth", "file"},
+                                   "transmission.stages.*.driver_teeth", "transmission.stages.*.driven_teeth",
+                                   "transmission.stages.*.efficiency", "file"},
                         /*after=*/{"mass"}, stage_bench,
                         /*writes=*/[](const Run& from, Run& to) { to.bench = from.bench; }};
 

@@ -3,8 +3,8 @@
 // gives the motor verdict. After a bench fit with `apply: true` the verdict runs on the fitted
 // actuator values (applied to the typed spec), and on the design's, for the bench section.
 //   reads  robot, motor, driver, control, trajectories, environment, requirements,
-//          the stages' tooth counts (transmission.stages.*.driver_teeth, driven_teeth: the belt
-//          reduction, nothing else of the belts), the file's name (a custom motor's source
+//          the stages' tooth counts and efficiencies (transmission.stages.*.driver_teeth,
+//          driven_teeth, efficiency: the belt reduction and η that design.cpp gives the motor spec), the file's name (a custom motor's source
 //          names its line); the mass and bench stages' results
 //   writes Run::robot, Run::motors; the bench section's verdict comparison
 #include <algorithm>
@@ -81,7 +81,8 @@ void stage_dynamics(Context& ctx, StageRecord& rec) {
 const Stage kDynamicsStage{
     "dynamics", "Dynamics, simulations and motor verdict",
     /*reads=*/{"robot", "motor", "driver", "control", "trajectories", "environment", "requirements",
-                "transmission.stages.*.driver_teeth", "transmission.stages.*.driven_teeth", "file"},
+                "transmission.stages.*.driver_teeth", "transmission.stages.*.driven_teeth",
+                "transmission.stages.*.efficiency", "file"},
     /*after=*/{"mass", "bench"}, stage_dynamics,
     /*writes=*/[](const Run& from, Run& to) {
       to.robot = from.robot;
