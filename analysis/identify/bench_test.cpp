@@ -7,6 +7,7 @@
 
 #include "analysis/dynamics/crba.hpp"
 #include "analysis/dynamics/motors.hpp"
+#include "core/format.hpp"
 #include "core/input_error.hpp"
 
 namespace blue::identify {
@@ -20,12 +21,6 @@ namespace {
 
 constexpr double kDeg = 180.0 / M_PI;
 
-std::string num(double v, int prec = 4) {
-  std::ostringstream s;
-  s.precision(prec);
-  s << v;
-  return s.str();
-}
 
 // The bridge follows the command V while it can, else it is fully on (as simulate.cpp).
 double bridge_current(const Actuator& a, double V, double emf) {
@@ -152,10 +147,8 @@ double initial_speed(const BenchLog& log, const std::vector<double>* ref_speed) 
 
 }  // namespace
 
-BenchSetup make_bench_setup(const design::Design& d, const BenchLog& log,
-                            const std::vector<dynamics::NamedInertial>* inertials) {
-  const dynamics::BuiltRobot robot = dynamics::build_robot(d, inertials);
-  const dynamics::DynamicsSpec& spec = *d.dynamics;
+BenchSetup make_bench_setup(const dynamics::BuiltRobot& robot, const dynamics::DynamicsSpec& spec,
+                            const BenchLog& log, const std::string& where) {
   BenchSetup s;
   s.model = robot.model;
   s.joint = log.joint_index;
@@ -163,7 +156,7 @@ BenchSetup make_bench_setup(const design::Design& d, const BenchLog& log,
   if (s.joint < 0 || s.joint >= s.model.nq()) throw InputError("bench setup: joint " + log.joint + " is not in the design");
   s.actuator = robot.actuators[s.joint];
   if (s.actuator.series_stiffness > 0)
-    throw InputError(d.source_file + ": motor.series_spring: the bench fit models a rigid actuator; a series-elastic "
+    throw InputError(where + ": motor.series_spring: the bench fit models a rigid actuator; a series-elastic "
                      "actuator's rotor is a separate state the log does not measure");
   if (s.model.friction.size() == 0) s.model.friction = Eigen::VectorXd::Zero(s.model.nq());
   s.hold = spec.robot.standing;
@@ -174,8 +167,8 @@ BenchSetup make_bench_setup(const design::Design& d, const BenchLog& log,
       for (double q : c.q) mean += q, lo = std::min(lo, q), hi = std::max(hi, q);
       mean /= c.q.size();
       s.hold[i] = mean;
-      std::string note = c.joint + " held at its mean logged angle " + num(mean * kDeg) + " deg (" + c.column +
-                         " spans " + num(lo * kDeg) + " to " + num(hi * kDeg) + " deg)";
+      std::string note = c.joint + " held at its mean logged angle " + format_g(mean * kDeg) + " deg (" + c.column +
+                         " spans " + format_g(lo * kDeg) + " to " + format_g(hi * kDeg) + " deg)";
       if (hi - lo > 1.0 / kDeg) note += "; it moved more than 1 deg, which the bench model (held joints) does not follow";
       s.notes.push_back(note);
     }
@@ -185,7 +178,7 @@ BenchSetup make_bench_setup(const design::Design& d, const BenchLog& log,
     if (i == s.joint) continue;
     bool logged = false;
     for (const AngleColumn& c : log.other) logged = logged || c.joint == s.model.joint_names[i];
-    if (!logged) held += (held.empty() ? "" : ", ") + s.model.joint_names[i] + " " + num(s.hold[i] * kDeg) + " deg";
+    if (!logged) held += (held.empty() ? "" : ", ") + s.model.joint_names[i] + " " + format_g(s.hold[i] * kDeg) + " deg";
   }
   if (!held.empty()) s.notes.push_back("held at the design's standing angles (robot.standing): " + held);
   s.design.damping = s.model.damping[s.joint];

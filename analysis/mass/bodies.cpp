@@ -7,9 +7,9 @@
 #include <set>
 #include <sstream>
 
-#include "analysis/design/design.hpp"
 #include "analysis/design/design_node.hpp"
 #include "core/check_json.hpp"
+#include "core/format.hpp"
 #include "core/input_error.hpp"
 #include "meshes/io/read_mesh.hpp"
 #include "meshes/primitives/primitives.hpp"
@@ -21,13 +21,6 @@ namespace d = units::dim;
 using design::Bound;
 using design::DesignNode;
 
-std::string g4(double v) {
-  std::ostringstream s;
-  s.precision(4);
-  s << v;
-  return s.str();
-}
-std::string mm(double v) { return g4(v * 1e3); }
 
 Eigen::Vector3d vec3(const DesignNode& n, const std::string& key, const units::Dimension& dim) {
   const auto v = n.quantity_list(key, dim, Bound::any);
@@ -122,17 +115,17 @@ PrintSettings parse_print(const DesignNode& part, const PrintSettings& defaults)
 }  // namespace
 
 std::string SolidSpec::describe() const {
-  if (shape == "box") return "box " + mm(size.x()) + " x " + mm(size.y()) + " x " + mm(size.z()) + " mm";
-  if (shape == "cylinder") return "cylinder d " + mm(diameter) + " x " + mm(length) + " mm";
-  if (shape == "tube") return "tube d " + mm(diameter) + "/" + mm(inner_diameter) + " x " + mm(length) + " mm";
-  if (shape == "sphere") return "sphere d " + mm(diameter) + " mm";
+  if (shape == "box") return "box " + format_g(size.x() * 1e3) + " x " + format_g(size.y() * 1e3) + " x " + format_g(size.z() * 1e3) + " mm";
+  if (shape == "cylinder") return "cylinder d " + format_g(diameter * 1e3) + " x " + format_g(length * 1e3) + " mm";
+  if (shape == "tube") return "tube d " + format_g(diameter * 1e3) + "/" + format_g(inner_diameter * 1e3) + " x " + format_g(length * 1e3) + " mm";
+  if (shape == "sphere") return "sphere d " + format_g(diameter * 1e3) + " mm";
   if (shape == "extrusion") {
     Eigen::Vector2d lo = outline.front(), hi = outline.front();
     for (const auto& p : outline) {
       lo = lo.cwiseMin(p);
       hi = hi.cwiseMax(p);
     }
-    return "extrusion " + mm(hi.x() - lo.x()) + " x " + mm(hi.y() - lo.y()) + " x " + mm(length) + " mm, " +
+    return "extrusion " + format_g((hi.x() - lo.x()) * 1e3) + " x " + format_g((hi.y() - lo.y()) * 1e3) + " x " + format_g(length * 1e3) + " mm, " +
            std::to_string(holes.size()) + " holes";
   }
   return "point mass";
@@ -361,10 +354,10 @@ PartResult compute_part(const PartSpec& part, const BodiesSpec& spec, const std:
     own = scaled_to_mass(own, *part.measured_mass);
     r.measured_mass = part.measured_mass;
     const double ratio = *part.measured_mass / r.modelled_mass;
-    r.notes.push_back("measured mass " + g4(*part.measured_mass * 1e3) + " g vs modelled " + g4(r.modelled_mass * 1e3) +
-                      " g: inertia scaled by " + g4(ratio));
+    r.notes.push_back("measured mass " + format_g(*part.measured_mass * 1e3) + " g vs modelled " + format_g(r.modelled_mass * 1e3) +
+                      " g: inertia scaled by " + format_g(ratio));
     if (ratio > 1.5 || ratio < 0.67)
-      r.warnings.push_back(label + ": measured mass is " + g4(ratio) + " x the modelled mass (wrong material, infill or units?)");
+      r.warnings.push_back(label + ": measured mass is " + format_g(ratio) + " x the modelled mass (wrong material, infill or units?)");
   }
   r.mp = transformed(own, X_LP);
   return r;
@@ -377,7 +370,7 @@ const BodyResult* MassResult::find(const std::string& name) const {
 }
 
 MassResult compute_body_mass_properties(const BodiesSpec& spec, const std::string& base_dir,
-                                        const meshes::TriangleMesh* optimized_shin) {
+                                        const meshes::TriangleMesh* optimized_shin, double gravity) {
   MassResult res;
   bool any_shin_part = false;
   for (const auto& body : spec.links) {
@@ -407,7 +400,7 @@ MassResult compute_body_mass_properties(const BodiesSpec& spec, const std::strin
     res.notes.push_back("shin parts use their primitive stand-in (no optimized shin mesh passed)");
   res.notes.push_back("inertia tensors about each body's COM in its link frame, tensor form (Ixy = -integral of x y dm)");
   if (spec.weight_limit) {
-    const double g = 9.81;
+    const double g = gravity;
     // "Shin" wording only for a design with a shin part (optimized_shin: true).
     Check c = make_check("mass.total_weight",
                          any_shin_part ? "Robot weight below the shin design load" : "Robot weight below the design's weight limit",
@@ -420,24 +413,6 @@ MassResult compute_body_mass_properties(const BodiesSpec& spec, const std::strin
     res.checks.push_back(c);
   }
   return res;
-}
-
-MassResult compute_body_mass_properties(const design::Design& design, const meshes::TriangleMesh* optimized_shin) {
-  if (!design.bodies) throw InputError(design.source_file + ": no bodies: section (the parts of each body), needed for mass properties");
-  std::string base_dir;
-  if (!design.source_file.empty() && design.source_file.front() != '<')
-    base_dir = std::filesystem::path(design.source_file).parent_path().string();
-  MassResult r = compute_body_mass_properties(*design.bodies, base_dir, optimized_shin);
-  if (!r.checks.empty()) {  // use the design's gravity
-    Check& c = r.checks.front();
-    Check again = make_check(c.id, c.title, r.total_mass * design.gravity, c.limit, c.unit, c.sense);
-    again.basis = c.basis;
-    again.equation = c.equation;
-    again.inputs = {{"sum(m_body)", r.total_mass, "kg"}, {"g", design.gravity, "m/s^2"},
-                    {c.inputs.size() > 2 ? c.inputs[2].name : std::string("F_shin"), c.limit, "N"}};
-    c = again;
-  }
-  return r;
 }
 
 nlohmann::json to_json(const MassProperties& mp) {

@@ -1,13 +1,14 @@
 // Stage "bench": every log of the design's `tests:` overlaid on the simulated bench test (the
 // mass stage's inertias) and fitted (analysis/identify); the values of `apply: true` entries
 // go to the motor verdict (stage "dynamics").
-//   reads  tests, robot, motor, driver, control, environment, the design file's folder (log
-//          paths); the mass stage's bodies
+//   reads  tests, robot, motor, driver, control, environment, the stages' tooth counts and
+//          efficiencies (the belt reduction and η), the design file's folder (log paths); the mass stage's bodies
 //   writes Run::bench
 #include <filesystem>
 
 #include "analysis/identify/bench_tests.hpp"
 #include "analysis/identify/fit.hpp"
+#include "check/design_inputs.hpp"
 #include "check/stages/stage.hpp"
 #include "core/input_error.hpp"
 
@@ -22,7 +23,7 @@ void stage_bench(Context& ctx, StageRecord& rec) {
   for (const identify::BenchTestSpec& spec : d.tests) {
     identify::BenchTestResult t{spec, identify::resolve_log_path(spec, d.source_file), {}};
     try {
-      t.fit = identify::fit_bench_log(d, {t.log_path, spec.joint, spec.parameters}, {}, in ? &*in : nullptr);
+      t.fit = fit_bench_log(d, {t.log_path, spec.joint, spec.parameters}, {}, in ? &*in : nullptr);
     } catch (const InputError& e) {
       throw InputError(spec.where + ".log: " + e.what());
     }
@@ -50,8 +51,9 @@ void stage_bench(Context& ctx, StageRecord& rec) {
 }  // namespace
 
 const Stage kBenchStage{"bench", "Bench tests: logs overlaid on the simulated bench test, parameters fitted",
-                        /*reads=*/{"tests", "robot", "motor", "driver", "control", "environment", "transmission.stages",
-                                   "file"},
+                        /*reads=*/{"tests", "robot", "motor", "driver", "control", "environment",
+                                   "transmission.stages.*.driver_teeth", "transmission.stages.*.driven_teeth",
+                                   "transmission.stages.*.efficiency", "file"},
                         /*after=*/{"mass"}, stage_bench,
                         /*writes=*/[](const Run& from, Run& to) { to.bench = from.bench; }};
 

@@ -5,9 +5,11 @@
 // With `contacts:` and `motions:`, the design's motions are solved on the robot's own feet
 // (floating base, contact inverse dynamics) and the verdict's demands come from them.
 //   reads  robot, motor, driver, control, trajectories, environment, requirements,
-//          transmission.stages (the belt reduction), contacts, mirror, motions, bodies (the
-//          base body's inertial), the file's name (a custom motor's source names its line, a
-//          recorded motion its CSV); the mass and bench stages' results
+//          the stages' tooth counts and efficiencies (transmission.stages.*.driver_teeth,
+//          driven_teeth, efficiency: the belt reduction and η that design.cpp gives the motor
+//          spec), contacts, mirror, motions, bodies (the base body's inertial), the file's name
+//          (a custom motor's source names its line, a recorded motion its CSV); the mass and
+//          bench stages' results
 //   writes Run::robot, Run::motions, Run::motors; the bench section's verdict comparison
 #include <algorithm>
 
@@ -18,6 +20,7 @@
 #include "analysis/dynamics/motors.hpp"
 #include "analysis/dynamics/urdf.hpp"
 #include "analysis/identify/bench_tests.hpp"
+#include "check/design_inputs.hpp"
 #include "check/stages/stage.hpp"
 #include "core/format.hpp"
 
@@ -83,7 +86,7 @@ void stage_dynamics(Context& ctx, StageRecord& rec) {
   const auto in = inertials(ctx);
   if (!in) ctx.note(rec.key, "no mass-properties result: the dynamics used the design's fallback inertias");
   std::string reduction_source;
-  const double reduction = dynamics::design_belt_reduction(ctx.design, &reduction_source);
+  const double reduction = design_belt_reduction(ctx.design, &reduction_source);
   ctx.run.robot = dynamics::build_robot(*ctx.design.dynamics, reduction, reduction_source, in ? &*in : nullptr);
   if (std::vector<dynamics::MotionResult> motions = solve_design_motions(ctx, rec.key); !motions.empty())
     ctx.run.motions = std::move(motions);
@@ -134,8 +137,9 @@ void stage_dynamics(Context& ctx, StageRecord& rec) {
 
 const Stage kDynamicsStage{
     "dynamics", "Dynamics, simulations and motor verdict",
-    /*reads=*/{"robot", "motor", "driver", "control", "trajectories", "environment", "requirements", "transmission.stages",
-                "contacts", "mirror", "motions", "bodies", "file"},
+    /*reads=*/{"robot", "motor", "driver", "control", "trajectories", "environment", "requirements",
+                "transmission.stages.*.driver_teeth", "transmission.stages.*.driven_teeth",
+                "transmission.stages.*.efficiency", "contacts", "mirror", "motions", "bodies", "file"},
     /*after=*/{"mass", "bench"}, stage_dynamics,
     /*writes=*/[](const Run& from, Run& to) {
       to.robot = from.robot;

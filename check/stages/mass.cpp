@@ -1,9 +1,11 @@
 // Stage "mass": mass properties of every body, with the optimized shin mesh (analysis/mass).
-//   reads  bodies, environment (gravity), robot (the links the parts must span), the design
-//          file's folder (mesh paths); the shin_mesh stage's mesh
+//   reads  bodies, environment (gravity), of robot only what the links the parts must span are
+//          (robot.joints.*.name, robot.joints.*.a, robot.tool: mass::check_bodies_fit_links), the
+//          design file's folder (mesh paths); the shin_mesh stage's mesh
 //   writes Run::mass
 #include "analysis/mass/bodies.hpp"
 #include "analysis/mass/link_fit.hpp"
+#include "check/design_inputs.hpp"
 #include "check/stages/stage.hpp"
 #include "core/format.hpp"
 
@@ -15,7 +17,7 @@ void stage_mass(Context& ctx, StageRecord& rec) {
   const meshes::TriangleMesh* shin = ctx.results().shin_mesh ? &ctx.results().shin_mesh->mesh : nullptr;
   mass::MassResult m = ctx.options.reuse_mass && ctx.options.reuse && ctx.options.reuse->mass
                            ? *ctx.options.reuse->mass
-                           : mass::compute_body_mass_properties(ctx.design, shin);
+                           : compute_body_mass_properties(ctx.design, shin);
   // The parts must span the links the robot section states (refused otherwise: exit 2).
   if (ctx.design.dynamics)
     for (const std::string& w : mass::check_bodies_fit_links(m, *ctx.design.dynamics)) m.warnings.push_back(w);
@@ -31,7 +33,7 @@ void stage_mass(Context& ctx, StageRecord& rec) {
 }  // namespace
 
 const Stage kMassStage{"mass", "Mass properties of every body",
-                       /*reads=*/{"bodies", "environment", "robot", "file"}, /*after=*/{"shin_mesh"}, stage_mass,
+                       /*reads=*/{"bodies", "environment", "robot.joints.*.name", "robot.joints.*.a", "robot.joints.*.body", "robot.joints.*.dh", "robot.joints.*.parent", "robot.joints.*.child", "robot.joints.*.origin", "robot.joints.*.axis", "robot.joints.*.type", "robot.base_body", "robot.tool", "file"}, /*after=*/{"shin_mesh"}, stage_mass,
                        /*writes=*/[](const Run& from, Run& to) { to.mass = from.mass; }};
 
 }  // namespace blue::check

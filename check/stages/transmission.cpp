@@ -6,6 +6,7 @@
 //   writes Run::transmission
 #include "analysis/belt/belt_checks.hpp"
 #include "analysis/loads/actuator_loads.hpp"
+#include "check/design_inputs.hpp"
 #include "check/stages/stage.hpp"
 #include "core/format.hpp"
 
@@ -28,7 +29,7 @@ void stage_transmission(Context& ctx, StageRecord& rec) {
                                                           "no contacts") +
                       "), the capacity what that actuator delivers at its driver's current limit, and a component is "
                       "checked on the smaller of the two (governing: demand or capacity)");
-  belt::TransmissionResult t = belt::run_transmission_checks(ctx.design, loads ? &*loads : nullptr);
+  belt::TransmissionResult t = run_transmission_checks(ctx.design, loads ? &*loads : nullptr);
   if (!ctx.design.transmission->has_operating_table()) rec.title = "Belt stages, requirements, shafts and printed parts";
   add_checks(ctx.results(), rec, t.checks);
   add_notes(ctx, rec.key, t.notes);
