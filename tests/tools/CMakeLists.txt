@@ -72,7 +72,7 @@ add_dependencies(test_tools_leftovers blue)
 # kinematics, inertials and gravity torques (1e-9), and `blue check` on the imported design.
 blue_add_test(NAME test_tools_urdf_import
   SOURCES urdf_import.test.cpp
-  LIBS blue::analysis
+  LIBS blue::analysis blue::check
   PROPERTIES SKIP_REGULAR_EXPRESSION "BLUE_TEST_SKIPPED:")
 target_compile_definitions(test_tools_urdf_import PRIVATE BLUE_EXE="$<TARGET_FILE:blue>")
 add_dependencies(test_tools_urdf_import blue)

@@ -18,6 +18,7 @@
 #include <set>
 #include <sstream>
 
+#include "check/design_inputs.hpp"
 #include "analysis/design/design.hpp"
 #include "analysis/design/urdf_import.hpp"
 #include "analysis/dynamics/crba.hpp"
@@ -174,9 +175,9 @@ Imported import_test_robot() {
   const design::UrdfImport imp = design::import_urdf(urdf.string(), opt);
   std::ofstream(dir / "test_biped.yaml") << imp.text;
   Imported r{dir, design::load_design_file((dir / "test_biped.yaml").string()), {}, {}};
-  const mass::MassResult mass = mass::compute_body_mass_properties(r.design);
+  const mass::MassResult mass = check::compute_body_mass_properties(r.design);
   const std::vector<dynamics::NamedInertial> in = dynamics::inertials_from(mass, *r.design.dynamics);
-  r.robot = dynamics::build_robot(r.design, &in);
+  r.robot = check::build_robot(r.design, &in);
   r.extras = dynamics::robot_extras(r.robot, *r.design.dynamics, &mass);
   return r;
 }

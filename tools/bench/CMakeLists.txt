@@ -57,6 +57,6 @@ endif()
 # Gait synthesis (analysis/gait, IPOPT): bench_gait [--quick], BLUE's walk at 11..81 knots.
 if(TARGET blue_gait)
   add_executable(bench_gait gait/bench_gait.cpp)
-  target_link_libraries(bench_gait PRIVATE blue::gait)
+  target_link_libraries(bench_gait PRIVATE blue::gait blue::check)
   blue_warnings(bench_gait)
 endif()

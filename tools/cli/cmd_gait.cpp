@@ -5,6 +5,7 @@
 #include <unistd.h>
 #include <iostream>
 
+#include "check/design_inputs.hpp"
 #include "analysis/dynamics/impact.hpp"
 #include "analysis/dynamics/motion.hpp"
 #include "analysis/dynamics/motion_json.hpp"
@@ -89,13 +90,13 @@ void register_gait(CLI::App& app, Cli& cli) {
     dynamics::BuiltRobot built;
     dynamics::RobotExtras extras;
     if (*fallback || !d.root || !d.root->has("bodies")) {
-      built = dynamics::build_robot(d);
+      built = check::build_robot(d);
       extras = dynamics::robot_extras(built, *d.dynamics);
     } else {
       progress(*quiet, "blue gait: computing body mass properties (bodies:)");
-      const mass::MassResult m = mass::compute_body_mass_properties(d);
+      const mass::MassResult m = check::compute_body_mass_properties(d);
       const auto in = dynamics::inertials_from(m, *d.dynamics);
-      built = dynamics::build_robot(d, &in);
+      built = check::build_robot(d, &in);
       extras = dynamics::robot_extras(built, *d.dynamics, &m);
     }
     const dynamics::StandingRobot robot = dynamics::build_standing_robot(*d.dynamics, built.model, extras.base_inertial);

@@ -6,6 +6,7 @@
 
 #include <iostream>
 
+#include "check/design_inputs.hpp"
 #include "analysis/design/design.hpp"
 #include "analysis/dynamics/motion.hpp"
 #include "analysis/dynamics/motors.hpp"
@@ -27,9 +28,9 @@ const Blue& blue_robot() {
   static const Blue b = [] {
     Blue out;
     out.design = design::load_embedded_design();
-    const mass::MassResult m = mass::compute_body_mass_properties(out.design);
+    const mass::MassResult m = check::compute_body_mass_properties(out.design);
     const std::vector<NamedInertial> in = inertials_from(m, *out.design.dynamics);
-    const BuiltRobot built = build_robot(out.design, &in);
+    const BuiltRobot built = check::build_robot(out.design, &in);
     const RobotExtras extras = robot_extras(built, *out.design.dynamics, &m);
     out.standing = build_standing_robot(*out.design.dynamics, built.model, extras.base_inertial);
     return out;

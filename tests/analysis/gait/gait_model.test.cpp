@@ -5,6 +5,7 @@
 
 #include <random>
 
+#include "check/design_inputs.hpp"
 #include "analysis/design/design.hpp"
 #include "analysis/dynamics/motion.hpp"
 #include "analysis/dynamics/motors.hpp"
@@ -19,7 +20,7 @@ namespace {
 
 struct Blue {
   design::Design d = design::load_embedded_design();
-  dynamics::BuiltRobot built = dynamics::build_robot(d);
+  dynamics::BuiltRobot built = check::build_robot(d);
   dynamics::StandingRobot standing = dynamics::build_standing_robot(*d.dynamics, built.model, std::nullopt);
   gait::GaitModel model = gait::gait_model_from_robot(built.model, *d.dynamics->contacts, std::nullopt, 3,
                                                       d.dynamics->robot.standing);

@@ -10,6 +10,7 @@
 #include <fstream>
 #include <iostream>
 
+#include "check/design_inputs.hpp"
 #include "analysis/design/design.hpp"
 #include "analysis/dynamics/impact.hpp"
 #include "analysis/dynamics/motion.hpp"
@@ -25,7 +26,7 @@ namespace {
 
 struct Solved {
   design::Design d = design::load_embedded_design();
-  dynamics::BuiltRobot built = dynamics::build_robot(d);
+  dynamics::BuiltRobot built = check::build_robot(d);
   dynamics::StandingRobot standing = dynamics::build_standing_robot(*d.dynamics, built.model, std::nullopt);
   gait::GaitProblem problem;
   gait::GaitResult r;
@@ -204,7 +205,7 @@ TEST_CASE("gait_problem: a design without the mirror map or with a flat foot is 
     REQUIRE(at != std::string::npos);
     text.replace(at, from.size(), to);
     const design::Design d = design::load_design_text(text, "blue.yaml");
-    const dynamics::BuiltRobot b = dynamics::build_robot(d);
+    const dynamics::BuiltRobot b = check::build_robot(d);
     return gait::make_gait_problem(*d.dynamics, b, std::nullopt, d.dynamics->gaits.front());
   };
   CHECK_THROWS_WITH(problem_for("  enabled: true", "  enabled: false"),
@@ -226,7 +227,7 @@ TEST_CASE("gait_problem: a second biped (examples/mini-biped.yaml: 130 mm links,
           "    - {name: l_foot, side: left, body: F, position: [shin, 0 m, 0 m], contact: point, friction: 0.6}\n"
           "gaits:\n  - {name: short, step_length: 0.04 m, step_time: 0.4 s, clearance: 0.015 m, knots: 11}\n";
   const design::Design d = design::load_design_text(text, "mini-biped.yaml");
-  const dynamics::BuiltRobot b = dynamics::build_robot(d);
+  const dynamics::BuiltRobot b = check::build_robot(d);
   const gait::GaitProblem p = gait::make_gait_problem(*d.dynamics, b, std::nullopt, d.dynamics->gaits.front());
   const gait::GaitResult r = gait::solve_gait(p);
   std::cout << "mini-biped gait: " << r.status << ", " << r.iterations << " iterations, " << r.seconds

@@ -7,6 +7,7 @@
 
 #include <fmt/format.h>
 
+#include "check/design_inputs.hpp"
 #include "analysis/design/design.hpp"
 #include "analysis/dynamics/motors.hpp"
 #include "analysis/dynamics/urdf.hpp"
@@ -18,12 +19,12 @@ int main(int argc, char** argv) {
   bool quick = false, mass_stage = false;
   for (int i = 1; i < argc; ++i) quick |= std::strcmp(argv[i], "--quick") == 0, mass_stage |= std::strcmp(argv[i], "--mass-stage") == 0;
   const design::Design d = design::load_embedded_design();
-  dynamics::BuiltRobot built = dynamics::build_robot(d);
+  dynamics::BuiltRobot built = check::build_robot(d);
   std::optional<dynamics::Inertial> base;
   if (mass_stage) {
-    const mass::MassResult m = mass::compute_body_mass_properties(d);
+    const mass::MassResult m = check::compute_body_mass_properties(d);
     const auto in = dynamics::inertials_from(m, *d.dynamics);
-    built = dynamics::build_robot(d, &in);
+    built = check::build_robot(d, &in);
     base = dynamics::robot_extras(built, *d.dynamics, &m).base_inertial;
   }
   std::cout << "knots  variables  iterations  seconds  ms/iteration  cost [N^2 m^2 s]  violation  status\n";
