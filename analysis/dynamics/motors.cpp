@@ -258,8 +258,8 @@ MotorVerdict motor_verdict(const Model& model, const std::vector<Actuator>& act,
     for (const MotionDemand& md : v.motion_demands) names += (names.empty() ? "" : ", ") + md.motion;
     v.notes.push_back("demands: the torque, speed, current and hold checks take the design's motions (" + names +
                       ") on the robot's own feet (floating base, contact inverse dynamics); the reference "
-                      "trajectories run on the clamped-shin model (the stance shin bolted to the world) and give only "
-                      "its figures" +
+                      "trajectories run on the fixed-base model (" + spec.robot.base_body +
+                      " bolted to the world) and give only its figures" +
                       std::string(options.stance_clamped ? " and the tracking checks (the stance foot is clamped)"
                                                          : ": a point or flat foot cannot carry the moment that clamp "
                                                            "supplies, so no verdict rests on them (the tracking checks "

@@ -25,7 +25,7 @@ void stage_transmission(Context& ctx, StageRecord& rec) {
     ctx.note(rec.key, "governing load (one rule for every motor and structural check): the demand is the largest joint "
                       "torque the design's motions ask of an actuator (" +
                       std::string(ctx.results().motions ? "contact inverse dynamics on the robot's own feet"
-                                                        : "the clamped-shin reference trajectories: the design states "
+                                                        : "the fixed-base reference trajectories: the design states "
                                                           "no contacts") +
                       "), the capacity what that actuator delivers at its driver's current limit, and a component is "
                       "checked on the smaller of the two (governing: demand or capacity)");
