@@ -7,6 +7,7 @@
 #include "analysis/design/design.hpp"
 #include "core/format.hpp"
 #include "core/input_error.hpp"
+#include "core/yaml_lines.hpp"
 
 namespace blue::check {
 
@@ -18,14 +19,6 @@ using identify::parameter_unit;
 namespace {
 
 
-std::size_t indent_of(const std::string& line) {
-  const std::size_t i = line.find_first_not_of(' ');
-  return i == std::string::npos ? std::string::npos : i;
-}
-bool blank_or_comment(const std::string& line) {
-  const std::size_t i = line.find_first_not_of(' ');
-  return i == std::string::npos || line[i] == '#';
-}
 
 // Splits `value  # comment` (a '#' after a space starts the comment; values here hold none).
 void split_comment(const std::string& rest, std::string& value, std::string& comment) {
@@ -51,8 +44,8 @@ void set_key(std::vector<std::string>& lines, const std::string& file, const std
                        ":' is written in flow style; blue fit edits block-style sections only");
   }
   std::size_t end = top + 1, child_indent = std::string::npos;
-  while (end < lines.size() && (blank_or_comment(lines[end]) || indent_of(lines[end]) > 0)) {
-    if (!blank_or_comment(lines[end]) && child_indent == std::string::npos) child_indent = indent_of(lines[end]);
+  while (end < lines.size() && (yaml_blank_or_comment(lines[end]) || yaml_indent_of(lines[end]) > 0)) {
+    if (!yaml_blank_or_comment(lines[end]) && child_indent == std::string::npos) child_indent = yaml_indent_of(lines[end]);
     ++end;
   }
   if (child_indent == std::string::npos) child_indent = 2;
@@ -71,7 +64,7 @@ void set_key(std::vector<std::string>& lines, const std::string& file, const std
   for (std::size_t i = top + 1; i < end; ++i) {
     if (!std::regex_match(lines[i], anchor)) continue;
     at = i + 1;
-    while (at < end && !blank_or_comment(lines[at]) && indent_of(lines[at]) > child_indent) ++at;
+    while (at < end && !yaml_blank_or_comment(lines[at]) && yaml_indent_of(lines[at]) > child_indent) ++at;
     break;
   }
   lines.insert(lines.begin() + at, std::string(child_indent, ' ') + key + ": " + value + "  # " + comment);

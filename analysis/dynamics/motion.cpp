@@ -580,15 +580,22 @@ class DynamicBase {
     if (!any) return Mbb.ldlt().solve(Vector6d(-rb));
     tree_velocity_kinematics(t_, d_, q_, v_);
     contact_jacobian(t_, d_, c_, active, J_, Jdv_);
+    return solve_with_feet(Mbb, -rb, -(J_.rightCols(t_.nj()) * a_.tail(t_.nj()) + Jdv_)).head<6>();
+  }
+
+  // The base rows with the active feet held, after contact_jacobian filled J_:
+  //   [M_bb  -J_bᵀ] [x_b]   [base]
+  //   [J_b    0   ] [Λ  ] = [feet]
+  // solved in the minimum-norm sense (double support leaves Λ along the feet's line open).
+  Eigen::VectorXd solve_with_feet(const Matrix6d& Mbb, const Vector6d& base, const Eigen::VectorXd& feet) const {
     const int nl = static_cast<int>(J_.rows());
     Eigen::MatrixXd K = Eigen::MatrixXd::Zero(6 + nl, 6 + nl);
     K.topLeftCorner<6, 6>() = Mbb;
     K.topRightCorner(6, nl) = -J_.leftCols<6>().transpose();
     K.bottomLeftCorner(nl, 6) = J_.leftCols<6>();
     Eigen::VectorXd rhs(6 + nl);
-    rhs.head<6>() = -rb;
-    rhs.tail(nl) = -(J_.rightCols(t_.nj()) * a_.tail(t_.nj()) + Jdv_);
-    return K.completeOrthogonalDecomposition().solve(rhs).head<6>();
+    rhs << base, feet;
+    return K.completeOrthogonalDecomposition().solve(rhs);
   }
 
   // One classical RK4 step of length h from (t, s).
@@ -646,15 +653,7 @@ class DynamicBase {
     const Matrix6d Mbb = d_.M.topLeftCorner<6, 6>();
     tree_velocity_kinematics(t_, d_, q_, v_);
     contact_jacobian(t_, d_, c_, active, J_, Jdv_);
-    const int nl = static_cast<int>(J_.rows());
-    Eigen::MatrixXd K = Eigen::MatrixXd::Zero(6 + nl, 6 + nl);
-    K.topLeftCorner<6, 6>() = Mbb;
-    K.topRightCorner(6, nl) = -J_.leftCols<6>().transpose();
-    K.bottomLeftCorner(nl, 6) = J_.leftCols<6>();
-    Eigen::VectorXd rhs(6 + nl);
-    rhs.head<6>() = Mbb * s.vb;
-    rhs.tail(nl) = -J_.rightCols(t_.nj()) * v_.tail(t_.nj());
-    const Eigen::VectorXd x = K.completeOrthogonalDecomposition().solve(rhs);
+    const Eigen::VectorXd x = solve_with_feet(Mbb, Mbb * s.vb, -J_.rightCols(t_.nj()) * v_.tail(t_.nj()));
     impulse.assign(c_.feet.size(), Eigen::Vector3d::Zero());
     int row = 0;
     for (std::size_t f = 0; f < c_.feet.size(); ++f) {

@@ -11,6 +11,48 @@
 #include "core/input_error.hpp"
 
 namespace blue::loads {
+namespace {
+
+// The three governing instants of a stance load: the largest in-plane moment |M_z| at the hole,
+// the largest in-plane force |(F_x, F_y)| and the largest lateral force |F_z| (domain frame).
+class GoverningInstants {
+ public:
+  // Offers one instant's load at the hole; `fill` completes a HoleLoad kept for a new maximum.
+  template <class Fill>
+  void offer(const Eigen::Vector3d& f, const Eigen::Vector3d& m, Fill fill) {
+    const double value[3] = {std::abs(m.z()), std::hypot(f.x(), f.y()), std::abs(f.z())};
+    for (int c = 0; c < 3; ++c) {
+      if (!(value[c] > best_value_[c])) continue;
+      best_value_[c] = value[c];
+      best_[c].force = f;
+      best_[c].moment = m;
+      fill(best_[c]);
+    }
+  }
+  bool empty() const { return best_value_[0] < 0; }
+  // The loads named prefix + "_peak_moment", "_peak_force", "_peak_lateral" (the last omitted
+  // when below 1e-9 N: a planar motion has no lateral case).
+  std::vector<HoleLoad> loads(const std::string& prefix) const {
+    static const char* kSuffix[3] = {"_peak_moment", "_peak_force", "_peak_lateral"};
+    static const char* kWhat[3] = {"largest in-plane moment |M_z| at the hole", "largest in-plane force |(F_x, F_y)|",
+                                   "largest lateral (through-thickness) force |F_z|"};
+    std::vector<HoleLoad> out;
+    for (int c = 0; c < 3; ++c) {
+      if (c == 2 && !(best_value_[c] > 1e-9)) continue;
+      HoleLoad h = best_[c];
+      h.name = prefix + kSuffix[c];
+      h.description = kWhat[c];
+      out.push_back(h);
+    }
+    return out;
+  }
+
+ private:
+  HoleLoad best_[3];
+  double best_value_[3] = {-1.0, -1.0, -1.0};
+};
+
+}  // namespace
 
 std::vector<BaseWrench> base_wrench_series(const dynamics::Model& model, const Eigen::VectorXd& t,
                                            const Eigen::MatrixXd& q, const Eigen::MatrixXd& qd) {
@@ -67,8 +109,7 @@ std::vector<HoleLoad> stance_hole_loads(const dynamics::Model& model, const std:
   const Eigen::Isometry3d X_WD = model.X_W0 * X_0D;
   const Eigen::Vector3d p_hole_W = X_WD * hole_D;
   const Eigen::Matrix3d R_DW = X_WD.linear().transpose();
-  HoleLoad best[3];
-  double best_value[3] = {-1.0, -1.0, -1.0};
+  GoverningInstants best;
   for (const dynamics::TrajectoryRun& run : runs) {
     // The reference motion: what the robot must carry to move as designed (as the actuators'
     // dynamics demand). A closed-loop run that loses track (a saturated knee folding onto its
@@ -78,29 +119,13 @@ std::vector<HoleLoad> stance_hole_loads(const dynamics::Model& model, const std:
       // The ground's wrench on the base at the foot (O), moved to the hole: M_h = M_O + (O - p_h) x F.
       const Eigen::Vector3d f = R_DW * w.force;
       const Eigen::Vector3d m = R_DW * (w.moment - p_hole_W.cross(w.force));
-      const double value[3] = {std::abs(m.z()), std::hypot(f.x(), f.y()), std::abs(f.z())};
-      for (int c = 0; c < 3; ++c) {
-        if (!(value[c] > best_value[c])) continue;
-        best_value[c] = value[c];
-        best[c].trajectory = run.name;
-        best[c].time = w.time;
-        best[c].force = f;
-        best[c].moment = m;
-      }
+      best.offer(f, m, [&](HoleLoad& h) {
+        h.trajectory = run.name;
+        h.time = w.time;
+      });
     }
   }
-  static const char* kSuffix[3] = {"_peak_moment", "_peak_force", "_peak_lateral"};
-  static const char* kWhat[3] = {"largest in-plane moment |M_z| at the hole", "largest in-plane force |(F_x, F_y)|",
-                                 "largest lateral (through-thickness) force |F_z|"};
-  std::vector<HoleLoad> out;
-  for (int c = 0; c < 3; ++c) {
-    if (c == 2 && !(best_value[c] > 1e-9)) continue;  // a planar gait: no lateral case
-    HoleLoad h = best[c];
-    h.name = prefix + kSuffix[c];
-    h.description = kWhat[c];
-    out.push_back(h);
-  }
-  return out;
+  return best.loads(prefix);
 }
 
 std::vector<HoleLoad> stance_hole_loads_from_motions(const dynamics::Model& chain,
@@ -112,8 +137,7 @@ std::vector<HoleLoad> stance_hole_loads_from_motions(const dynamics::Model& chai
   if (root_frame < 0 || root_frame > n) throw ComputationError("stance loads: root frame out of range");
   const Eigen::Vector3d p_hole_0 = X_0D * hole_D;
   const Eigen::Matrix3d R_D0 = X_0D.linear().transpose();
-  HoleLoad best[3];
-  double best_value[3] = {-1.0, -1.0, -1.0};
+  GoverningInstants best;
   for (const dynamics::MotionResult& r : motions) {
     // Chain joint i is the motion's coordinate col[i] (q index 7 + col[i]: free root).
     std::vector<int> col(static_cast<std::size_t>(n), -1);
@@ -136,34 +160,18 @@ std::vector<HoleLoad> stance_hole_loads_from_motions(const dynamics::Model& chai
       const double demand = std::abs(s.contact.tau[col[0]]);
       const double scale = demand > joint_capacity && demand > 0 ? joint_capacity / demand : 1.0;
       const Eigen::Vector3d f = scale * (R_D0 * f0), m = scale * (R_D0 * m0);
-      const double value[3] = {std::abs(m.z()), std::hypot(f.x(), f.y()), std::abs(f.z())};
-      for (int c = 0; c < 3; ++c) {
-        if (!(value[c] > best_value[c])) continue;
-        best_value[c] = value[c];
-        best[c].trajectory = r.name;
-        best[c].time = s.t;
-        best[c].phase = s.phase;
-        best[c].force = f;
-        best[c].moment = m;
-        best[c].knee_demand = demand;
-        best[c].knee_capacity = joint_capacity;
-        best[c].scale = scale;
-      }
+      best.offer(f, m, [&](HoleLoad& h) {
+        h.trajectory = r.name;
+        h.time = s.t;
+        h.phase = s.phase;
+        h.knee_demand = demand;
+        h.knee_capacity = joint_capacity;
+        h.scale = scale;
+      });
     }
   }
-  static const char* kSuffix[3] = {"_peak_moment", "_peak_force", "_peak_lateral"};
-  static const char* kWhat[3] = {"largest in-plane moment |M_z| at the hole", "largest in-plane force |(F_x, F_y)|",
-                                 "largest lateral (through-thickness) force |F_z|"};
-  std::vector<HoleLoad> out;
-  if (best_value[0] < 0) return out;
-  for (int c = 0; c < 3; ++c) {
-    if (c == 2 && !(best_value[c] > 1e-9)) continue;
-    HoleLoad h = best[c];
-    h.name = prefix + kSuffix[c];
-    h.description = kWhat[c];
-    out.push_back(h);
-  }
-  return out;
+  if (best.empty()) return {};
+  return best.loads(prefix);
 }
 
 }  // namespace blue::loads

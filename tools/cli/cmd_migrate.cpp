@@ -14,26 +14,19 @@
 #include "core/atomic_file.hpp"
 #include "core/file_guard.hpp"
 #include "core/input_error.hpp"
+#include "core/yaml_lines.hpp"
 #include "tools/cli/cli.hpp"
 
 namespace blue::cli {
 namespace {
 
-std::size_t indent_of(const std::string& line) {
-  const std::size_t i = line.find_first_not_of(' ');
-  return i == std::string::npos ? std::string::npos : i;
-}
-bool blank_or_comment(const std::string& line) {
-  const std::size_t i = line.find_first_not_of(' ');
-  return i == std::string::npos || line[i] == '#';
-}
 
 // [begin, end) of the block under the top-level key `key:` (its own line included).
 std::pair<std::size_t, std::size_t> top_block(const std::vector<std::string>& lines, const std::string& key) {
   for (std::size_t i = 0; i < lines.size(); ++i) {
     if (lines[i].rfind(key + ":", 0) != 0) continue;
     std::size_t j = i + 1;
-    while (j < lines.size() && (blank_or_comment(lines[j]) || indent_of(lines[j]) > 0)) ++j;
+    while (j < lines.size() && (yaml_blank_or_comment(lines[j]) || yaml_indent_of(lines[j]) > 0)) ++j;
     return {i, j};
   }
   return {lines.size(), lines.size()};
@@ -49,8 +42,8 @@ std::pair<std::size_t, std::size_t> child_line(const std::vector<std::string>& l
     if (!std::regex_match(lines[i], m, re)) continue;
     const std::size_t ind = m[1].length();
     std::size_t j = i + 1;
-    while (j < end && (blank_or_comment(lines[j]) || indent_of(lines[j]) > ind)) ++j;
-    while (j > i + 1 && blank_or_comment(lines[j - 1])) --j;  // keep trailing comments with the next key
+    while (j < end && (yaml_blank_or_comment(lines[j]) || yaml_indent_of(lines[j]) > ind)) ++j;
+    while (j > i + 1 && yaml_blank_or_comment(lines[j - 1])) --j;  // keep trailing comments with the next key
     return {i, j};
   }
   return {end, end};
