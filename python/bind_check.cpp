@@ -128,6 +128,13 @@ void bind_check(py::module_& m) {
       .def_property_readonly("notes", [](const PyRun& r) { return to_python(r.document.at("notes")); },
                              "the stages' assumptions and remarks: {stage, text}")
       .def_property_readonly(
+          "motions",
+          [](const PyRun& r) {
+            return to_python(r.document.contains("motions") ? r.document.at("motions") : nlohmann::json::array());
+          },
+          "the design's motions solved on its own feet, as results.json's motions[]: {name, phases, feasible, "
+          "max_residual, peak_tau_Nm, max_foot_moment_Nm, ...}; empty without contacts: and motions:")
+      .def_property_readonly(
           "total_mass_kg",
           [](const PyRun& r) -> py::object {
             if (!r.run->mass) return py::none();

@@ -126,3 +126,18 @@ def test_import_and_verdict_need_no_numpy():
     assert verdict in ("pass", "warn", "fail", "invalid")
     assert int(count) > 0
     assert p.stdout.splitlines()[1] == "no numpy"
+
+
+def test_motions_and_governing_loads_are_the_results_documents(embedded_run, program_document):
+    # The robot as it stands: the same motions and governing loads as `blue check --json` prints.
+    _, doc = program_document
+    assert [m["name"] for m in embedded_run.motions] == [m["name"] for m in doc["motions"]]
+    for mine, theirs in zip(embedded_run.motions, doc["motions"]):
+        assert mine["feasible"] == theirs["feasible"]
+        assert mine["max_residual"] == pytest.approx(theirs["max_residual"], rel=1e-9, abs=1e-15)
+    names = [m["name"] for m in embedded_run.motions]
+    assert names == ["stand", "stand_right", "stand_left", "squat", "hip_sweep"]
+    peak = embedded_run.check("motor.l_knee.peak_torque")
+    assert peak["stance_model"] == "point"
+    assert peak["governing"] in ("demand", "capacity")
+    assert peak["demand_Nm"] == peak["value"]
