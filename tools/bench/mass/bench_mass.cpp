@@ -5,6 +5,10 @@
 //   --file    time this STL instead of the sphere (the stage lines need a sound closed mesh)
 //   --blue    the blue executable timed as a whole process (default: this build's)
 //   --write   only write the sphere to STL and exit (to time `blue mass` by hand)
+//   --peer    a peer program run on the same file, its command line split at spaces with the STL's
+//             path appended (e.g. --peer "/usr/bin/python3 /path/to/peer.py"; peers are kept outside
+//             this repository); timed as a whole process, alternating run by run with `blue mass`
+//             so that both see the same machine load; the speed-up is printed
 // Lines:
 //   stages            read_mesh, check_mesh with and without the self-intersection test,
 //                     mesh_mass_properties, each alone (the profile of the command's path);
@@ -68,6 +72,7 @@ Timing best_of(int runs, const std::function<void()>& f, double (*cpu_clock)() =
 
 // Runs `args` as a child process, stdout and stderr to /dev/null; returns its exit status.
 int run(const std::vector<std::string>& args) {
+  // (posix_spawnp: a peer may be named by its PATH name, e.g. python3)
   std::vector<char*> argv;
   for (const auto& a : args) argv.push_back(const_cast<char*>(a.c_str()));
   argv.push_back(nullptr);
@@ -76,7 +81,7 @@ int run(const std::vector<std::string>& args) {
   posix_spawn_file_actions_addopen(&fa, 1, "/dev/null", O_WRONLY, 0);
   posix_spawn_file_actions_addopen(&fa, 2, "/dev/null", O_WRONLY, 0);
   pid_t pid = 0;
-  const int e = posix_spawn(&pid, argv[0], &fa, nullptr, argv.data(), environ);
+  const int e = posix_spawnp(&pid, argv[0], &fa, nullptr, argv.data(), environ);
   posix_spawn_file_actions_destroy(&fa);
   if (e != 0) return -1;
   int status = 0;
@@ -92,7 +97,7 @@ void line(const char* what, const Timing& t, const std::string& extra = {}) {
 int main(int argc, char** argv) {
   bool quick = false;
   int runs = 3;
-  std::string file, blue = BLUE_EXE, write;
+  std::string file, blue = BLUE_EXE, write, peer;
   for (int i = 1; i < argc; ++i) {
     const std::string a = argv[i];
     if (a == "--quick") quick = true;
@@ -100,8 +105,9 @@ int main(int argc, char** argv) {
     else if (a == "--file" && i + 1 < argc) file = argv[++i];
     else if (a == "--blue" && i + 1 < argc) blue = argv[++i];
     else if (a == "--write" && i + 1 < argc) write = argv[++i];
+    else if (a == "--peer" && i + 1 < argc) peer = argv[++i];
     else {
-      std::fprintf(stderr, "bench_mass: unknown argument '%s' (--quick, --runs N, --file STL, --blue PATH, --write STL)\n", a.c_str());
+      std::fprintf(stderr, "bench_mass: unknown argument '%s' (--quick, --runs N, --file STL, --blue PATH, --write STL, --peer CMD)\n", a.c_str());
       return 2;
     }
   }
@@ -149,15 +155,36 @@ int main(int argc, char** argv) {
   line("with self-intersections", t_path, v);
   line("no self-intersections", t_path_nosi);
 
-  // The whole process.
-  int status = 0, status_nosi = 0;
-  const Timing t_proc = best_of(runs, [&] { status = run({blue, "mass", path.string(), "--quiet"}); }, children_cpu);
-  const Timing t_proc_nosi =
-      best_of(runs, [&] { status_nosi = run({blue, "mass", path.string(), "--quiet", "--no-self-intersections"}); }, children_cpu);
+  // The whole process (and the peer's, alternating run by run: the same machine load for both).
+  std::vector<std::string> peer_argv;
+  for (std::size_t b = 0; b < peer.size();) {
+    const std::size_t e = std::min(peer.find(' ', b), peer.size());
+    if (e > b) peer_argv.push_back(peer.substr(b, e - b));
+    b = e + 1;
+  }
+  if (!peer_argv.empty()) peer_argv.push_back(path.string());
+  int status = 0, status_nosi = 0, status_peer = 0;
+  Timing t_proc, t_proc_nosi, t_peer;
+  auto keep_best = [](Timing& best, const Timing& t) { if (t.wall < best.wall) best = t; };
+  for (int i = 0; i < runs; ++i) {
+    keep_best(t_proc, best_of(1, [&] { status = run({blue, "mass", path.string(), "--quiet"}); }, children_cpu));
+    keep_best(t_proc_nosi, best_of(1, [&] {
+                status_nosi = run({blue, "mass", path.string(), "--quiet", "--no-self-intersections"});
+              }, children_cpu));
+    if (!peer_argv.empty()) keep_best(t_peer, best_of(1, [&] { status_peer = run(peer_argv); }, children_cpu));
+  }
   std::printf("whole process (blue mass FILE --quiet):\n");
   line("with self-intersections", t_proc, "exit " + std::to_string(status));
   line("--no-self-intersections", t_proc_nosi, "exit " + std::to_string(status_nosi));
-  std::printf("goal (issue 17): whole process with self-intersections < 0.7 s\n");
+  if (!peer_argv.empty()) {
+    std::printf("peer (%s FILE), alternating with blue:\n", peer.c_str());
+    line("whole process", t_peer, "exit " + std::to_string(status_peer));
+    if (status_peer != 0)
+      std::printf("  the peer failed (exit %d; run it by hand to see why): its time is not a measurement\n", status_peer);
+    else std::printf("  speed-up of blue mass (with self-intersections) over the peer: %.2fx wall, %.2fx cpu\n",
+                t_peer.wall / t_proc.wall, t_peer.cpu / t_proc.cpu);
+  }
+  std::printf("goals (issues 17 and 28): whole process with self-intersections < 0.7 s, and >= 10x a numpy peer\n");
   if (temporary) std::filesystem::remove(path);
   return 0;
 }
