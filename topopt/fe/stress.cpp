@@ -6,6 +6,11 @@
 #include <cmath>
 #include <cstdio>
 #include <sstream>
+#include <stdexcept>
+
+#ifdef _OPENMP
+#include <omp.h>
+#endif
 
 #include "core/atomic_file.hpp"
 #include "core/input_error.hpp"
@@ -87,11 +92,6 @@ std::vector<Eigen::MatrixXd> stress_operators(const Grid& g, double E, double nu
   return ops;
 }
 
-double von_mises_of(const Eigen::VectorXd& s) {
-  if (s.size() == 3) return von_mises_2d(s[0], s[1], s[2]);
-  return von_mises_3d(s.head<6>());
-}
-
 // Adds one analysed case to the totals: a later case governs only when it is higher.
 void add_case(StressAnalysis& r, LoadCaseStress&& c) {
   if (c.max_von_mises > r.max_von_mises) {
@@ -107,6 +107,115 @@ void add_case(StressAnalysis& r, LoadCaseStress&& c) {
 // The safety factor of the governing case against the strength (when the material has one).
 void finish_safety_factor(StressAnalysis& r) {
   if (std::isfinite(r.strength)) r.safety_factor = r.max_von_mises > 0 ? r.strength / r.max_von_mises : INFINITY;
+}
+
+// Grids from this many elements analyse their element stresses on all threads (below, one: a
+// parallel region costs more than the loop).
+constexpr Eigen::Index kParallelElements = 20000;
+constexpr int kMaxOps = 9;  // stress points per element: the centroid and 8 Gauss points (hex8)
+
+// The element loop of analyse_stress for load case l (Nv stress components, Nd element dofs):
+// per element the relaxed stresses at the centroid and the Gauss points, their von Mises, the
+// element envelopes in r and the case's maxima in c. Thread t takes the t-th consecutive chunk
+// of elements and keeps its chunk's running-maximum records (each element whose centroid value
+// exceeds every earlier one of its chunk); the case's maximum and its location then follow from
+// the records in chunk order by the sequential rule, so the result is that of one thread, bit
+// for bit, at any thread count (an element that raises the whole loop's running maximum also
+// raises its chunk's).
+template <int Nv, int Nd>
+void element_stresses_n(const Grid& g, const Eigen::VectorXd& xPhys, const StressOptions& o,
+                        const std::vector<double>& ops, int nops, const Eigen::MatrixXd& U, Eigen::Index l,
+                        bool components, StressAnalysis& r, LoadCaseStress& c) {
+  const Eigen::Index nel = g.element_count();
+  int threads = 1;
+#ifdef _OPENMP
+  if (nel > kParallelElements) threads = std::max(1, o.solver.threads > 0 ? o.solver.threads : omp_get_max_threads());
+#endif
+  struct Record {
+    Eigen::Index e;
+    double v;
+  };
+  std::vector<std::vector<Record>> records(static_cast<std::size_t>(threads));
+  std::vector<double> gauss_max(static_cast<std::size_t>(threads), 0.0);
+  const double* col = U.col(l).data();
+  auto chunk = [&](int t) {
+    const Eigen::Index e0 = nel * t / threads, e1 = nel * (t + 1) / threads;
+    std::vector<Record>& rec = records[static_cast<std::size_t>(t)];
+    double gmax = 0;
+    double ue[Nd];
+    std::int32_t dofs[24];
+    Eigen::Matrix<double, 6, 1> s6 = Eigen::Matrix<double, 6, 1>::Zero();
+    for (Eigen::Index e = e0; e < e1; ++e) {
+      element_dof_row(g, e, dofs);
+      for (int a = 0; a < Nd; ++a) ue[a] = col[dofs[a]];
+      const double relax = std::pow(std::clamp(xPhys[e], 0.0, 1.0), o.stress_exponent);
+      // All operators' rows at once, a dof at a time (each sum in the order of the dofs).
+      double acc[kMaxOps * Nv];
+      for (int k = 0; k < nops * Nv; ++k) acc[k] = 0.0;
+      for (int a = 0; a < Nd; ++a) {
+        const double* Sa = ops.data() + static_cast<std::size_t>(a) * nops * Nv;
+        const double ua = ue[a];
+        for (int k = 0; k < nops * Nv; ++k) acc[k] += Sa[k] * ua;
+      }
+      double gauss = 0, centroid = 0;
+      for (int q = 0; q < nops; ++q) {
+        double sv[Nv];
+        for (int i = 0; i < Nv; ++i) sv[i] = relax * acc[q * Nv + i];
+        double vm;
+        if constexpr (Nv == 3) {
+          vm = von_mises_2d(sv[0], sv[1], sv[2]);
+        } else {
+          for (int i = 0; i < 6; ++i) s6[i] = sv[i];
+          vm = von_mises_3d(s6);
+        }
+        if (q == 0) {
+          centroid = vm;
+          if (components)
+            for (int i = 0; i < Nv; ++i) r.centroid_stress_case0(e, i) = sv[i];
+        } else {
+          gauss = std::max(gauss, vm);
+        }
+      }
+      r.von_mises_centroid[e] = std::max(r.von_mises_centroid[e], centroid);
+      r.von_mises_gauss[e] = std::max(r.von_mises_gauss[e], gauss);
+      gmax = std::max(gmax, gauss);
+      if (rec.empty() || centroid > rec.back().v) rec.push_back({e, centroid});
+    }
+    gauss_max[static_cast<std::size_t>(t)] = gmax;
+  };
+#ifdef _OPENMP
+  if (threads > 1) {
+#pragma omp parallel for num_threads(threads) schedule(static, 1)
+    for (int t = 0; t < threads; ++t) chunk(t);
+  } else {
+    chunk(0);
+  }
+#else
+  chunk(0);
+#endif
+  c.max_von_mises = -1;
+  c.max_von_mises_gauss = 0;
+  for (int t = 0; t < threads; ++t) {
+    c.max_von_mises_gauss = std::max(c.max_von_mises_gauss, gauss_max[static_cast<std::size_t>(t)]);
+    for (const Record& rc : records[static_cast<std::size_t>(t)]) {
+      if (rc.v > c.max_von_mises) {
+        // The location moves only to a clearly higher element: mirror-image elements of a
+        // symmetric design tie to round-off, and the first in element order wins on every machine.
+        if (c.max_von_mises_element < 0 || rc.v > c.max_von_mises * (1 + 1e-9)) {
+          c.max_von_mises_element = rc.e;
+          c.max_von_mises_at = g.element_centre(rc.e);
+        }
+        c.max_von_mises = rc.v;
+      }
+    }
+  }
+}
+
+void element_stresses(const Grid& g, const Eigen::VectorXd& xPhys, const StressOptions& o,
+                      const std::vector<double>& ops, int nops, const Eigen::MatrixXd& U, Eigen::Index l,
+                      bool components, StressAnalysis& r, LoadCaseStress& c) {
+  if (g.is3d()) element_stresses_n<6, 24>(g, xPhys, o, ops, nops, U, l, components, r, c);
+  else element_stresses_n<3, 8>(g, xPhys, o, ops, nops, U, l, components, r, c);
 }
 
 }  // namespace
@@ -131,6 +240,7 @@ StressAnalysis analyse_stress(const Problem& p, const Eigen::VectorXd& xPhys, co
   bool reused = false;
   {
     Eigen::VectorXd E(nel);
+#pragma omp parallel for schedule(static) if (nel > kParallelElements)
     for (Eigen::Index e = 0; e < nel; ++e) {
       const double x = std::clamp(xPhys[e], 0.0, 1.0);
       E[e] = Emin + std::pow(x, o.penal) * (E0 - Emin);
@@ -164,7 +274,13 @@ StressAnalysis analyse_stress(const Problem& p, const Eigen::VectorXd& xPhys, co
   }
   const std::vector<Eigen::MatrixXd> ops = stress_operators(g, E0, p.material.poisson_ratio);
   const int d = g.dim();
-  const int nd = g.is3d() ? 24 : 8;
+  const int nops = static_cast<int>(ops.size());
+  if (nops > kMaxOps) throw std::logic_error("stress analysis: more stress points than kMaxOps");
+  // Per element dof a, the column a of every operator (operator q's rows at q * rows).
+  std::vector<double> ops_flat;
+  for (Eigen::Index a = 0; a < ops[0].cols(); ++a)
+    for (const Eigen::MatrixXd& m : ops)
+      for (Eigen::Index i = 0; i < m.rows(); ++i) ops_flat.push_back(m(i, a));
   r.von_mises_centroid = Eigen::VectorXd::Zero(nel);
   r.von_mises_gauss = Eigen::VectorXd::Zero(nel);
   if (o.centroid_components) r.centroid_stress_case0.resize(nel, d == 2 ? 3 : 6);
@@ -194,39 +310,9 @@ StressAnalysis analyse_stress(const Problem& p, const Eigen::VectorXd& xPhys, co
         c.max_load_point_displacement_at = g.node_position(n);
       }
     }
-    // Element stresses: relaxed x^q sigma0 at the centroid and the Gauss points.
-    c.max_von_mises = -1;
-    c.max_von_mises_gauss = 0;
-    Eigen::VectorXd ue(nd), s;
-    for (Eigen::Index e = 0; e < nel; ++e) {
-      std::int32_t dofs[24];
-      element_dof_row(g, e, dofs);
-      for (int a = 0; a < nd; ++a) ue[a] = U(dofs[a], l);
-      const double relax = std::pow(std::clamp(xPhys[e], 0.0, 1.0), o.stress_exponent);
-      double gauss = 0, centroid = 0;
-      for (std::size_t q = 0; q < ops.size(); ++q) {
-        s = relax * (ops[q] * ue);
-        const double vm = von_mises_of(s);
-        if (q == 0) {
-          centroid = vm;
-          if (l == 0 && o.centroid_components) r.centroid_stress_case0.row(e) = s.transpose();
-        } else {
-          gauss = std::max(gauss, vm);
-        }
-      }
-      r.von_mises_centroid[e] = std::max(r.von_mises_centroid[e], centroid);
-      r.von_mises_gauss[e] = std::max(r.von_mises_gauss[e], gauss);
-      c.max_von_mises_gauss = std::max(c.max_von_mises_gauss, gauss);
-      if (centroid > c.max_von_mises) {
-        // The location moves only to a clearly higher element: mirror-image elements of a
-        // symmetric design tie to round-off, and the first in element order wins on every machine.
-        if (c.max_von_mises_element < 0 || centroid > c.max_von_mises * (1 + 1e-9)) {
-          c.max_von_mises_element = e;
-          c.max_von_mises_at = g.element_centre(e);
-        }
-        c.max_von_mises = centroid;
-      }
-    }
+    // Element stresses: relaxed x^q sigma0 at the centroid and the Gauss points, the elements
+    // split into one consecutive chunk per thread (element_stresses).
+    element_stresses(g, xPhys, o, ops_flat, nops, U, l, l == 0 && o.centroid_components, r, c);
     ensure_finite(c.max_von_mises, "stress analysis", "max von Mises stress");
     if (std::isfinite(r.strength) && c.max_von_mises > 0) c.safety_factor = r.strength / c.max_von_mises;
     else if (std::isfinite(r.strength)) c.safety_factor = INFINITY;

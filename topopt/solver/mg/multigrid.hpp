@@ -761,6 +761,7 @@ struct Multigrid {
       for_entries(Index(L.Ad.size()), [&](Index n) { ad[n] = 0.0; });
     }
     band.zero();
+    const auto tg = Clock::now();
 
     // Galerkin operators, one coarsest element's tree at a time (slabs keep scatters race-free).
     const int top = nlev - 1;
@@ -788,6 +789,7 @@ struct Multigrid {
       });
     }
 
+    if (getenv("BLUE_TMP")) fprintf(stderr, "TMP  galerkin %.3f\n", std::chrono::duration<double>(Clock::now() - tg).count());
     // Diagonal blocks and free masks of the middle levels (a dof whose row is exactly 0 is fixed).
     for (int l = 1; l < top; ++l) {
       Level<D>& L = lev[l];
@@ -821,7 +823,9 @@ struct Multigrid {
         if (top > 0) Lc.freemask[d * gc.N + gc.node(c)] = free_dof ? 1.0 : 0.0;
       }
     });
+    const auto tf = Clock::now();
     pivots_replaced = band.factorize();
+    if (getenv("BLUE_TMP")) fprintf(stderr, "TMP  factor %.3f\n", std::chrono::duration<double>(Clock::now() - tf).count());
   }
 
   void apply_dinv(int l, const double* r, double* z) const {
@@ -855,8 +859,11 @@ struct Multigrid {
     const auto t0 = Clock::now();
     check_moduli(Ev, Grid<D>{internal(nel_ext)}.elements_real(), rule("", "*").c_str());
     load_moduli(Ev);
+    const auto t1 = Clock::now();
     build_operators();
+    const auto t2 = Clock::now();
     estimate_eigenvalues();
+    if (getenv("BLUE_TMP")) fprintf(stderr, "TMP setup load %.3f build %.3f lanczos %.3f\n", std::chrono::duration<double>(t1 - t0).count(), std::chrono::duration<double>(t2 - t1).count(), std::chrono::duration<double>(Clock::now() - t2).count());
     setup_seconds = std::chrono::duration<double>(Clock::now() - t0).count();
     moduli_set = true;
   }
