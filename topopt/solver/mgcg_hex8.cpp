@@ -167,6 +167,23 @@ struct Element<3> {
                            Index hi, double c1, double c2) {
     hex8_cheb_step_to(B, t, res, d, x, N, lo, hi, c1, c2);
   }
+  // Fused smoother steps (multigrid.hpp, smooth()).
+  static constexpr bool kFusedChebyshev = true;
+  static void cheb_first_d(const double* B, const double* b, double* d, Index N, Index lo, Index hi, double theta) {
+    hex8_cheb_first_d(B, b, d, N, lo, hi, theta);
+  }
+  static void cheb_first_corrected(const double* B, double* res, double* d, double* x, Index N, Index lo, Index hi,
+                                   double theta) {
+    hex8_cheb_first_corrected(B, res, d, x, N, lo, hi, theta);
+  }
+  static void cheb_step_from_b(const double* B, const double* t, const double* b, double* res, double* d, double* x,
+                               Index N, Index lo, Index hi, double c1, double c2) {
+    hex8_cheb_step_from_b(B, t, b, res, d, x, N, lo, hi, c1, c2);
+  }
+  static void cheb_step_x(const double* B, const double* t, const double* res, const double* d, double* x, Index N,
+                          Index lo, Index hi, double c1, double c2) {
+    hex8_cheb_step_x(B, t, res, d, x, N, lo, hi, c1, c2);
+  }
   static void galerkin(const double* Kc, const double* W, double* K, double* T) { galerkin_accumulate(Kc, W, K, T); }
   static void axpy(double s, const double* M, double* K) { axpy576(s, M, K); }
 

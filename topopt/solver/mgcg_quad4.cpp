@@ -26,6 +26,7 @@ struct Element<2> {
   // 2D grids are small: the Galerkin operators are built on one thread.
   static constexpr bool kParallelGalerkin = false, kCoarseWithinFineWork = false;
   static constexpr bool kHalfStencil = false;  // the 9-point stencil is stored whole
+  static constexpr bool kFusedChebyshev = false;  // the plain smoother steps (multigrid.hpp, smooth())
   static constexpr bool kColumnStencil = false;  // in whole arrays (its kernels sweep node ranges)
   static constexpr SerialBelow kSerialBelow{/*entries=*/16384, /*slots=*/8192, /*nodes=*/8192};
   static bool fine_assembled(const MgcgQuad4Options& o) { return !o.fine_matrix_free; }

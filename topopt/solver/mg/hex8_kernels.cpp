@@ -389,6 +389,78 @@ void hex8_cheb_step_to(const double* __restrict B, double* __restrict t, double*
   }
 }
 
+// The smoother steps with fewer passes over memory (multigrid.hpp, smooth()): each computes what
+// the steps above compute, with the same expressions, and leaves out reads and writes that the
+// caller does not need.
+BLUE_MG_CLONES
+void hex8_cheb_first_d(const double* __restrict B, const double* __restrict b, double* __restrict d, std::ptrdiff_t N,
+                       std::ptrdiff_t begin, std::ptrdiff_t end, double theta) {
+  const double *b00 = B, *b11 = B + N, *b22 = B + 2 * N, *b01 = B + 3 * N, *b12 = B + 4 * N, *b02 = B + 5 * N;
+  double *d0 = d, *d1 = d + N, *d2 = d + 2 * N;
+  for (std::ptrdiff_t n = begin; n < end; ++n) {
+    const double a0 = b[n], a1 = b[N + n], a2 = b[2 * N + n];
+    d0[n] = (b00[n] * a0 + b01[n] * a1 + b02[n] * a2) / theta;
+    d1[n] = (b01[n] * a0 + b11[n] * a1 + b12[n] * a2) / theta;
+    d2[n] = (b02[n] * a0 + b12[n] * a1 + b22[n] * a2) / theta;
+  }
+}
+
+BLUE_MG_CLONES
+void hex8_cheb_first_corrected(const double* __restrict B, double* __restrict res, double* __restrict d,
+                               double* __restrict x, std::ptrdiff_t N, std::ptrdiff_t begin, std::ptrdiff_t end,
+                               double theta) {
+  const double *b00 = B, *b11 = B + N, *b22 = B + 2 * N, *b01 = B + 3 * N, *b12 = B + 4 * N, *b02 = B + 5 * N;
+  double *r0 = res, *r1 = res + N, *r2 = res + 2 * N;
+  double *d0 = d, *d1 = d + N, *d2 = d + 2 * N, *x0 = x, *x1 = x + N, *x2 = x + 2 * N;
+  for (std::ptrdiff_t n = begin; n < end; ++n) {
+    const double a0 = r0[n] - d0[n], a1 = r1[n] - d1[n], a2 = r2[n] - d2[n];
+    r0[n] = a0; r1[n] = a1; r2[n] = a2;
+    const double z0 = (b00[n] * a0 + b01[n] * a1 + b02[n] * a2) / theta;
+    const double z1 = (b01[n] * a0 + b11[n] * a1 + b12[n] * a2) / theta;
+    const double z2 = (b02[n] * a0 + b12[n] * a1 + b22[n] * a2) / theta;
+    d0[n] = z0; d1[n] = z1; d2[n] = z2;
+    x0[n] += z0; x1[n] += z1; x2[n] += z2;
+  }
+}
+
+BLUE_MG_CLONES
+void hex8_cheb_step_from_b(const double* __restrict B, const double* __restrict t, const double* __restrict b,
+                           double* __restrict res, double* __restrict d, double* __restrict x, std::ptrdiff_t N,
+                           std::ptrdiff_t begin, std::ptrdiff_t end, double c1, double c2) {
+  const double *b00 = B, *b11 = B + N, *b22 = B + 2 * N, *b01 = B + 3 * N, *b12 = B + 4 * N, *b02 = B + 5 * N;
+  double *r0 = res, *r1 = res + N, *r2 = res + 2 * N;
+  double *d0 = d, *d1 = d + N, *d2 = d + 2 * N, *x0 = x, *x1 = x + N, *x2 = x + 2 * N;
+  for (std::ptrdiff_t n = begin; n < end; ++n) {
+    const double a0 = b[n] - t[n], a1 = b[N + n] - t[N + n], a2 = b[2 * N + n] - t[2 * N + n];
+    r0[n] = a0; r1[n] = a1; r2[n] = a2;
+    const double z0 = b00[n] * a0 + b01[n] * a1 + b02[n] * a2;
+    const double z1 = b01[n] * a0 + b11[n] * a1 + b12[n] * a2;
+    const double z2 = b02[n] * a0 + b12[n] * a1 + b22[n] * a2;
+    const double p0 = d0[n], p1 = d1[n], p2 = d2[n];
+    const double e0 = c1 * p0 + c2 * z0, e1 = c1 * p1 + c2 * z1, e2 = c1 * p2 + c2 * z2;
+    d0[n] = e0; d1[n] = e1; d2[n] = e2;
+    x0[n] = p0 + e0; x1[n] = p1 + e1; x2[n] = p2 + e2;
+  }
+}
+
+BLUE_MG_CLONES
+void hex8_cheb_step_x(const double* __restrict B, const double* __restrict t, const double* __restrict res,
+                      const double* __restrict d, double* __restrict x, std::ptrdiff_t N, std::ptrdiff_t begin,
+                      std::ptrdiff_t end, double c1, double c2) {
+  const double *b00 = B, *b11 = B + N, *b22 = B + 2 * N, *b01 = B + 3 * N, *b12 = B + 4 * N, *b02 = B + 5 * N;
+  const double *r0 = res, *r1 = res + N, *r2 = res + 2 * N;
+  const double *d0 = d, *d1 = d + N, *d2 = d + 2 * N;
+  double *x0 = x, *x1 = x + N, *x2 = x + 2 * N;
+  for (std::ptrdiff_t n = begin; n < end; ++n) {
+    const double a0 = r0[n] - t[n], a1 = r1[n] - t[N + n], a2 = r2[n] - t[2 * N + n];
+    const double z0 = b00[n] * a0 + b01[n] * a1 + b02[n] * a2;
+    const double z1 = b01[n] * a0 + b11[n] * a1 + b12[n] * a2;
+    const double z2 = b02[n] * a0 + b12[n] * a1 + b22[n] * a2;
+    const double e0 = c1 * d0[n] + c2 * z0, e1 = c1 * d1[n] + c2 * z1, e2 = c1 * d2[n] + c2 * z2;
+    x0[n] += e0; x1[n] += e1; x2[n] += e2;
+  }
+}
+
 BLUE_MG_CLONES
 void axpy576(double s, const double* __restrict M, double* __restrict Kout) {
   for (int t = 0; t < 576; ++t) Kout[t] += s * M[t];

@@ -73,6 +73,22 @@ void hex8_cheb_step(const double* B, const double* t, double* res, double* d, do
 void hex8_cheb_step_to(const double* B, double* t, double* res, const double* d, double* x, std::ptrdiff_t N,
                        std::ptrdiff_t begin, std::ptrdiff_t end, double c1, double c2);
 
+/// The same steps with fewer passes over memory (multigrid.hpp, smooth(): issue 28), each the
+/// same arithmetic as the steps above:
+/// first_d: the first step from x = 0 writing only d = B b / theta (x = d and res = b are implied).
+void hex8_cheb_first_d(const double* B, const double* b, double* d, std::ptrdiff_t N, std::ptrdiff_t begin,
+                       std::ptrdiff_t end, double theta);
+/// first_corrected: res -= d (d: A t in), then the first step from a given x (d = B res / theta,
+/// x += d): the prolongation's residual update and the post-smoother's first step in one pass.
+void hex8_cheb_first_corrected(const double* B, double* res, double* d, double* x, std::ptrdiff_t N,
+                               std::ptrdiff_t begin, std::ptrdiff_t end, double theta);
+/// step_from_b: the step after first_d (res = b - t; d = c1 d + c2 B res; x = d_old + d).
+void hex8_cheb_step_from_b(const double* B, const double* t, const double* b, double* res, double* d, double* x,
+                           std::ptrdiff_t N, std::ptrdiff_t begin, std::ptrdiff_t end, double c1, double c2);
+/// step_x: a last step whose residual and d are not needed: only x += c1 d + c2 B (res - t).
+void hex8_cheb_step_x(const double* B, const double* t, const double* res, const double* d, double* x,
+                      std::ptrdiff_t N, std::ptrdiff_t begin, std::ptrdiff_t end, double c1, double c2);
+
 /// Kout += s * M (576 entries).
 void axpy576(double s, const double* M, double* Kout);
 

@@ -32,6 +32,7 @@
 #include <numeric>
 #include <sstream>
 #include <string>
+#include <type_traits>
 #include <vector>
 
 #include <Eigen/Core>
@@ -706,24 +707,42 @@ struct Multigrid {
       }
   }
 
-  void scatter_stencil(int l, const C& c, const double* K) {
-    Level<D>& L = lev[l];
-    const Index n0 = L.g.node(c);
-    for (int qa = 0; qa < NQ; ++qa) {
-      const Index na = n0 + L.off[qa];
+  // Stencil slot of node qb seen from node qa of one element, or -1 where a half stencil stores
+  // the pair as its mirror at qb.
+  static constexpr std::array<int, NQ * NQ> kPairSlot = []() {
+    std::array<int, NQ * NQ> t{};
+    for (int qa = 0; qa < NQ; ++qa)
       for (int qb = 0; qb < NQ; ++qb) {
         int s = 0;
         for (int a = 0, w = 1; a < D; ++a, w *= 3) s += (((qb >> a) & 1) - ((qa >> a) & 1) + 1) * w;
-        if (s >= stencil_slots()) continue;  // half stencil: stored as its mirror at qb
-        for (int a = 0; a < D; ++a)
-          for (int b = 0; b < D; ++b) {
-            const double v = K[(D * qa + a) * NE + D * qb + b];
-            const Index idx = L.sl.index(s * D * D + a * D + b, na);
-            if (!L.Af.empty()) L.Af[idx] += float(v);
-            else L.Ad[idx] += v;
-          }
+        t[qa * NQ + qb] = s < stencil_slots() ? s : -1;
       }
-    }
+    return t;
+  }();
+
+  // Adds element c's matrix K to level l's stencil. Entry c of node n is at sl.index(0, n) +
+  // c * (entry stride: L in column blocks, N in whole arrays), so the index is computed once per
+  // element node; the additions are those of sl.index() per entry, in the same order.
+  void scatter_stencil(int l, const C& c, const double* K) {
+    Level<D>& L = lev[l];
+    const Index n0 = L.g.node(c);
+    const Index cstride = L.sl.cblock ? L.sl.L : L.sl.N;
+    auto scatter = [&](auto* A) {
+      for (int qa = 0; qa < NQ; ++qa) {
+        const Index base = L.sl.index(0, n0 + L.off[qa]);
+        for (int qb = 0; qb < NQ; ++qb) {
+          const int s = kPairSlot[qa * NQ + qb];
+          if (s < 0) continue;  // half stencil: stored as its mirror at qb
+          for (int a = 0; a < D; ++a) {
+            const double* Kr = K + (D * qa + a) * NE + D * qb;
+            auto* Ar = A + base + Index(s * D * D + a * D) * cstride;
+            for (int b = 0; b < D; ++b) Ar[b * cstride] += static_cast<std::remove_reference_t<decltype(*A)>>(Kr[b]);
+          }
+        }
+      }
+    };
+    if (!L.Af.empty()) scatter(L.Af.data());
+    else scatter(L.Ad.data());
   }
 
   void scatter_band(const C& c, const double* K) {
@@ -761,7 +780,6 @@ struct Multigrid {
       for_entries(Index(L.Ad.size()), [&](Index n) { ad[n] = 0.0; });
     }
     band.zero();
-    const auto tg = Clock::now();
 
     // Galerkin operators, one coarsest element's tree at a time (slabs keep scatters race-free).
     const int top = nlev - 1;
@@ -789,7 +807,6 @@ struct Multigrid {
       });
     }
 
-    if (getenv("BLUE_TMP")) fprintf(stderr, "TMP  galerkin %.3f\n", std::chrono::duration<double>(Clock::now() - tg).count());
     // Diagonal blocks and free masks of the middle levels (a dof whose row is exactly 0 is fixed).
     for (int l = 1; l < top; ++l) {
       Level<D>& L = lev[l];
@@ -823,9 +840,7 @@ struct Multigrid {
         if (top > 0) Lc.freemask[d * gc.N + gc.node(c)] = free_dof ? 1.0 : 0.0;
       }
     });
-    const auto tf = Clock::now();
     pivots_replaced = band.factorize();
-    if (getenv("BLUE_TMP")) fprintf(stderr, "TMP  factor %.3f\n", std::chrono::duration<double>(Clock::now() - tf).count());
   }
 
   void apply_dinv(int l, const double* r, double* z) const {
@@ -859,11 +874,8 @@ struct Multigrid {
     const auto t0 = Clock::now();
     check_moduli(Ev, Grid<D>{internal(nel_ext)}.elements_real(), rule("", "*").c_str());
     load_moduli(Ev);
-    const auto t1 = Clock::now();
     build_operators();
-    const auto t2 = Clock::now();
     estimate_eigenvalues();
-    if (getenv("BLUE_TMP")) fprintf(stderr, "TMP setup load %.3f build %.3f lanczos %.3f\n", std::chrono::duration<double>(t1 - t0).count(), std::chrono::duration<double>(t2 - t1).count(), std::chrono::duration<double>(Clock::now() - t2).count());
     setup_seconds = std::chrono::duration<double>(Clock::now() - t0).count();
     moduli_set = true;
   }
@@ -950,10 +962,18 @@ struct Multigrid {
     }
   }
 
+  // The smoother's fused steps (E::kFusedChebyshev, degree >= 2, outside the column teams):
+  // smooth() and prolong_fine() leave out the passes over memory whose results are implied or
+  // not read again (issue 28), with the same arithmetic, so the results stay bit for bit.
+  bool fused_smoother(int l) const {
+    return E::kFusedChebyshev && opt.smoother_degree >= 2 && !column_team(l);
+  }
+
   // Chebyshev smoothing of A x = b on level l (Saad, Iterative Methods for Sparse Linear Systems,
   // 2nd ed., Alg. 12.1, preconditioned by D^-1). res holds b - A x on entry unless x_zero, and on
-  // exit if need_residual.
-  void smooth(int l, bool x_zero, bool need_residual) {
+  // exit if need_residual. corrected: prolong_fine(l, true) left d = A t for res -= d (only with
+  // fused_smoother(l)).
+  void smooth(int l, bool x_zero, bool need_residual, bool corrected = false) {
     if constexpr (E::kColumnStencil) {
       if (column_team(l)) {
         smooth_columns(l, x_zero, need_residual);
@@ -967,9 +987,37 @@ struct Multigrid {
     const double* B = L.dinv.data();
     const double theta = 0.5 * (L.hi + L.lo), delta = 0.5 * (L.hi - L.lo), sigma = theta / delta;
     double rho = 1.0 / sigma;
+    const int k = opt.smoother_degree;
+    if constexpr (E::kFusedChebyshev) {
+      if (fused_smoother(l)) {
+        // First step: from 0 only d = D^-1 b / theta (res = b and x = d stay implied until the
+        // next step writes them); from x, res -= d (A t) in the same pass when corrected.
+        if (x_zero) ranges(l, [&](Index lo, Index hi) { E::cheb_first_d(B, b, d, N, lo, hi, theta); });
+        else if (corrected) ranges(l, [&](Index lo, Index hi) { E::cheb_first_corrected(B, res, d, x, N, lo, hi, theta); });
+        else ranges(l, [&](Index lo, Index hi) { E::cheb_first(B, b, res, d, x, N, lo, hi, theta, false); });
+        for (int it = 1; it <= k; ++it) {
+          if (it == k && !need_residual) break;
+          apply(l, d, t);
+          if (it == k) {
+            ranges(l, [&](Index lo, Index hi) { correct_n(res, t, nullptr, nullptr, N, D, lo, hi); });
+            break;
+          }
+          const double rho_new = 1.0 / (2.0 * sigma - rho);
+          const double c1 = rho_new * rho, c2 = 2.0 * rho_new / delta;
+          if (x_zero && it == 1)  // res = b - t, x = d + the new d
+            ranges(l, [&](Index lo, Index hi) { E::cheb_step_from_b(B, t, b, res, d, x, N, lo, hi, c1, c2); });
+          else if (!need_residual && it == k - 1)  // the last step: res and d are not read again
+            ranges(l, [&](Index lo, Index hi) { E::cheb_step_x(B, t, res, d, x, N, lo, hi, c1, c2); });
+          else
+            ranges(l, [&](Index lo, Index hi) { E::cheb_step(B, t, res, d, x, N, lo, hi, c1, c2); });
+          rho = rho_new;
+        }
+        return;
+      }
+    }
+    (void)corrected;
     // d = D^-1 res / theta; x += d (x = d when starting from 0).
     ranges(l, [&](Index lo, Index hi) { E::cheb_first(B, b, res, d, x, N, lo, hi, theta, x_zero); });
-    const int k = opt.smoother_degree;
     for (int it = 1; it <= k; ++it) {
       if (it == k && !need_residual) break;
       apply(l, d, t);
@@ -1129,6 +1177,7 @@ struct Multigrid {
     }
     for_columns(gf, [&](Index, const C& c) { fine_column(c); });
     apply(l, t, d);
+    if (fused_smoother(l)) return;  // res -= d in the post-smoother's first step (smooth(l, .., true))
     ranges(l, [&](Index lo, Index hi) { correct_n(res, d, nullptr, nullptr, gf.N, D, lo, hi); });
   }
 
@@ -1232,7 +1281,7 @@ struct Multigrid {
       vcycle(l + 1);
       prolong_add(l);
     }
-    smooth(l, /*x_zero=*/false, /*need_residual=*/false);
+    smooth(l, /*x_zero=*/false, /*need_residual=*/false, /*corrected=*/fused_smoother(l));
   }
 
   // -------------------------------------------------------------------------------------------
