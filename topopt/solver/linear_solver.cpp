@@ -242,6 +242,10 @@ std::unique_ptr<LinearSolver> make_linear_solver(const Grid& g, const ElementDof
   return std::make_unique<DirectCholeskySolver>(g, edof, KE, fixed);
 }
 
+// The process itself (code, libraries, thread stacks, the problem's small tables): `blue topopt
+// 2d --nelx 30 --nely 10` peaks at 22 MB (VmHWM).
+constexpr double kProcessBaselineBytes = 32e6;
+
 std::uint64_t estimate_memory_bytes(const Grid& g, SolverKind kind, int load_cases, double rmin) {
   const double nel = static_cast<double>(g.element_count());
   const double ndof = static_cast<double>(g.dof_count());
@@ -261,12 +265,24 @@ std::uint64_t estimate_memory_bytes(const Grid& g, SolverKind kind, int load_cas
     bytes += nel * pairs * 4 + ndof * per_row * 12 + nel * pairs * 16 * 0.5 + nnzL * 12 * 1.3;
   } else {
 #ifdef BLUE_HAVE_MGCG
+    // The multigrid runs' own layout (issue 28: loads as a sparse matrix, U solved in place, no
+    // element-dof table, 8 element vectors in the loop). The peak is the larger of the end of a
+    // design iteration (the hierarchy, U, 8 element vectors + one per load case) and the stress
+    // analysis of the result on the same solver (U and the dense F, about 6 element vectors),
+    // plus the support flags and per-element flags; 5 % on top (and the process baseline). Against
+    // the measured peak (VmHWM, blue topopt 3d --max-iter 3): 80x40x40 and 400x200x200 within
+    // +10 % (topopt/README.md).
+    const double loop = nel * 8 * (8.0 + load_cases) + ndof * 8 * load_cases;
+    const double stress = nel * 8 * 6.0 + ndof * 8 * 2.0 * load_cases;
+    bytes = std::max(loop, stress) + ndof + nel;
     if (g.is3d()) bytes += static_cast<double>(MgcgHex8Solver::estimate_memory_bytes(g.nelx, g.nely, g.nelz));
     else bytes += static_cast<double>(MgcgQuad4Solver::estimate_memory_bytes(g.nelx, g.nely));
+    bytes *= 1.05;
 #else
     bytes += ndof * 8 * 12 + nel * 8 * 4;
 #endif
   }
+  bytes += kProcessBaselineBytes;
   return static_cast<std::uint64_t>(bytes);
 }
 

@@ -58,6 +58,9 @@ struct MgcgOptions {
                                       ///< traffic; preconditioner only, CG stays double)
   bool block_jacobi = true;  ///< smoother preconditioner D = nodal diagonal blocks of A
                              ///< (false: point Jacobi, D = diag A)
+  bool fused_smoother = true;  ///< hex8, degree >= 2: the smoother steps that leave out the
+                               ///< passes over memory whose results are implied or not read
+                               ///< again (the same numbers, bit for bit; false: the plain steps)
 };
 
 /// Options of MgcgQuad4Solver: those of MgcgOptions (same meaning and ranges) with the 2D

@@ -296,6 +296,37 @@ TEST_CASE("mgcg: three threads give the same bits on every run", "[topopt][mgcg]
   CHECK(residual_norm(P, KE, E, u0) <= 2e-8 * P.f.norm());
 }
 
+TEST_CASE("mgcg: the fused smoother steps give the plain steps' solution bit for bit", "[topopt][mgcg]") {
+  // MgcgOptions::fused_smoother leaves out passes over memory whose results are implied (res = b
+  // and x = d after a first step from 0) or dead (res and d after the post-smoother's last step),
+  // and folds the prolongation's res -= A t into the next step, with the same arithmetic: the
+  // reference is the same solve with the plain steps (fused_smoother = false). 40x20x20 with
+  // random SIMP moduli: 4 levels, the fine level's steps on 1 and 2 threads, degrees 2 and 3
+  // (3 runs a middle step between the first and the last).
+  const Problem P = cantilever(40, 20, 20);
+  const auto KE = hex8_stiffness_gauss(0.3);
+  const Eigen::VectorXd E = simp_random_moduli(P.nel(), 0.3, 11);
+  for (int threads : {1, 2})
+    for (int degree : {2, 3}) {
+      MgcgOptions opt;
+      opt.threads = threads;
+      opt.smoother_degree = degree;
+      opt.fused_smoother = false;
+      Eigen::VectorXd u_plain, u_fused;
+      const MgcgStats sp = MgcgHex8Solver(P.nelx, P.nely, P.nelz, KE, P.fixed, opt).solve(E, P.f, u_plain);
+      opt.fused_smoother = true;
+      MgcgHex8Solver fused(P.nelx, P.nely, P.nelz, KE, P.fixed, opt);
+      REQUIRE(fused.levels() >= 3);
+      const MgcgStats sf = fused.solve(E, P.f, u_fused);
+      INFO("threads " << threads << ", degree " << degree);
+      REQUIRE(sp.converged);
+      CHECK(sf.iterations == sp.iterations);
+      CHECK(sf.relative_residual == sp.relative_residual);
+      CHECK((u_fused - u_plain).cwiseAbs().maxCoeff() == 0.0);
+      CHECK(residual_norm(P, KE, E, u_fused) <= 2e-8 * P.f.norm());
+    }
+}
+
 TEST_CASE("mgcg: bad sizes and moduli throw InputError naming the field",
           "[topopt][mgcg]") {
   const Problem P = cantilever(4, 2, 2);

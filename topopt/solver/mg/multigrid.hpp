@@ -966,7 +966,7 @@ struct Multigrid {
   // smooth() and prolong_fine() leave out the passes over memory whose results are implied or
   // not read again (issue 28), with the same arithmetic, so the results stay bit for bit.
   bool fused_smoother(int l) const {
-    return E::kFusedChebyshev && opt.smoother_degree >= 2 && !column_team(l);
+    return E::kFusedChebyshev && opt.fused_smoother && opt.smoother_degree >= 2 && !column_team(l);
   }
 
   // Chebyshev smoothing of A x = b on level l (Saad, Iterative Methods for Sparse Linear Systems,
