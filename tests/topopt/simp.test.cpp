@@ -1,6 +1,7 @@
 #include <catch2/catch.hpp>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <random>
 
@@ -8,6 +9,8 @@
 #include "topopt/problems/cantilever.hpp"
 #include "topopt/problems/mbb.hpp"
 #include "topopt/simp.hpp"
+#include "topopt/solver/linear_solver.hpp"
+#include "topopt/solver/mgcg_hex8.hpp"
 
 using Catch::Matchers::Contains;
 using Catch::Matchers::WithinAbs;
@@ -256,6 +259,31 @@ TEST_CASE("simp: a grid that cannot fit in memory is refused with the estimate",
   o.memory_limit_bytes = 1ull << 30;
   CHECK_THROWS_WITH(run_simp(p, o), Contains("GiB"));
   CHECK(estimate_memory_bytes(p.grid, SolverKind::direct, 1, 1.5) > (1ull << 34));
+}
+
+TEST_CASE("simp: the multigrid memory estimate counts the hierarchy, U and the element vectors and covers the measured peaks",
+          "[topopt][simp][mgcg]") {
+  // Lower bound from the layout of a multigrid run (issue 28): the solver's own estimate
+  // (MgcgHex8Solver), U (a double per dof) and the loop's 8 element vectors; the estimate adds
+  // the load case's vector, flags, 5 % and a 20 MB process baseline, so it stays under 1.25x the
+  // bound plus that baseline. Measured peaks (VmHWM of `blue topopt 3d --nelx .. --max-iter 3`,
+  // topopt/README.md): 80x40x40 97176 kB, 400x200x200 7531700 kB; the estimate must not be
+  // below them (the guard refuses runs by it) and within 10 % above.
+  auto estimate = [](int nx, int ny, int nz) {
+    return double(estimate_memory_bytes(Grid{nx, ny, nz, 1e-3}, SolverKind::mgcg, 1, 1.5));
+  };
+  for (const auto& n : {std::array<int, 3>{80, 40, 40}, std::array<int, 3>{200, 100, 100}, std::array<int, 3>{400, 200, 200}}) {
+    const double nel = double(n[0]) * n[1] * n[2], ndof = 3.0 * (n[0] + 1) * (n[1] + 1) * (n[2] + 1);
+    const double lower = double(MgcgHex8Solver::estimate_memory_bytes(n[0], n[1], n[2])) + ndof * 8 + 8 * nel * 8;
+    INFO(n[0] << "x" << n[1] << "x" << n[2]);
+    CHECK(estimate(n[0], n[1], n[2]) >= lower);
+    CHECK(estimate(n[0], n[1], n[2]) <= 1.25 * lower + 20e6);
+  }
+  const double peak128k = 97176.0 * 1024, peak16m = 7531700.0 * 1024;
+  CHECK(estimate(80, 40, 40) >= peak128k);
+  CHECK(estimate(80, 40, 40) <= 1.1 * peak128k);
+  CHECK(estimate(400, 200, 200) >= peak16m);
+  CHECK(estimate(400, 200, 200) <= 1.1 * peak16m);
 }
 
 TEST_CASE("simp: a loose CG tolerance before the last iterations keeps top88's result with fewer CG iterations",

@@ -242,9 +242,9 @@ std::unique_ptr<LinearSolver> make_linear_solver(const Grid& g, const ElementDof
   return std::make_unique<DirectCholeskySolver>(g, edof, KE, fixed);
 }
 
-// The process itself (code, libraries, thread stacks, the problem's small tables): `blue topopt
-// 2d --nelx 30 --nely 10` peaks at 22 MB (VmHWM).
-constexpr double kProcessBaselineBytes = 32e6;
+// The process itself (code, libraries, thread stacks): `blue topopt 2d --nelx 30 --nely 10`, a
+// grid of a few kB, peaks at 22 MB (VmHWM).
+constexpr double kProcessBaselineBytes = 20e6;
 
 std::uint64_t estimate_memory_bytes(const Grid& g, SolverKind kind, int load_cases, double rmin) {
   const double nel = static_cast<double>(g.element_count());
@@ -270,8 +270,8 @@ std::uint64_t estimate_memory_bytes(const Grid& g, SolverKind kind, int load_cas
     // design iteration (the hierarchy, U, 8 element vectors + one per load case) and the stress
     // analysis of the result on the same solver (U and the dense F, about 6 element vectors),
     // plus the support flags and per-element flags; 5 % on top (and the process baseline). Against
-    // the measured peak (VmHWM, blue topopt 3d --max-iter 3): 80x40x40 and 400x200x200 within
-    // +10 % (topopt/README.md).
+    // the measured peak (VmHWM, `blue topopt 3d --max-iter 3`): 80x40x40 +3.8 %, 200x100x100
+    // +2.6 %, 400x200x200 +5.9 % (topopt/README.md).
     const double loop = nel * 8 * (8.0 + load_cases) + ndof * 8 * load_cases;
     const double stress = nel * 8 * 6.0 + ndof * 8 * 2.0 * load_cases;
     bytes = std::max(loop, stress) + ndof + nel;
