@@ -272,7 +272,8 @@ TEST_CASE("simp: the multigrid memory estimate counts the hierarchy, U and the e
   auto estimate = [](int nx, int ny, int nz) {
     return double(estimate_memory_bytes(Grid{nx, ny, nz, 1e-3}, SolverKind::mgcg, 1, 1.5));
   };
-  for (const auto& n : {std::array<int, 3>{80, 40, 40}, std::array<int, 3>{200, 100, 100}, std::array<int, 3>{400, 200, 200}}) {
+  using N3 = std::array<int, 3>;
+  for (const N3& n : {N3{80, 40, 40}, N3{200, 100, 100}, N3{400, 200, 200}}) {
     const double nel = double(n[0]) * n[1] * n[2], ndof = 3.0 * (n[0] + 1) * (n[1] + 1) * (n[2] + 1);
     const double lower = double(MgcgHex8Solver::estimate_memory_bytes(n[0], n[1], n[2])) + ndof * 8 + 8 * nel * 8;
     INFO(n[0] << "x" << n[1] << "x" << n[2]);

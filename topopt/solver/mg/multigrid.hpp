@@ -9,8 +9,9 @@
 ///     the range the vector kernels sweep, the fine element moduli layout);
 ///   - the fine-level operator apply_fine(), its nodal diagonal blocks fine_diagonal(), the
 ///     coarse stencil product apply_stencil(), the nodal block inverse invert_block() and product
-///     block_mul(), the Chebyshev steps cheb_first()/cheb_step(), the element Galerkin product
-///     galerkin() and axpy(), the load norm norm2();
+///     block_mul(), the Chebyshev steps cheb_first()/cheb_step() (with kFusedChebyshev also the
+///     fused steps of smooth()), the element Galerkin product galerkin() and axpy(), the load
+///     norm norm2();
 ///   - the loop lengths below which loops run on one thread (kSerialBelow) and two choices of the
 ///     method (kParallelGalerkin, kCoarseWithinFineWork).
 /// Each trait's arithmetic is that of the former per-dimension solver, so results are bit for
@@ -993,7 +994,8 @@ struct Multigrid {
         // First step: from 0 only d = D^-1 b / theta (res = b and x = d stay implied until the
         // next step writes them); from x, res -= d (A t) in the same pass when corrected.
         if (x_zero) ranges(l, [&](Index lo, Index hi) { E::cheb_first_d(B, b, d, N, lo, hi, theta); });
-        else if (corrected) ranges(l, [&](Index lo, Index hi) { E::cheb_first_corrected(B, res, d, x, N, lo, hi, theta); });
+        else if (corrected)
+          ranges(l, [&](Index lo, Index hi) { E::cheb_first_corrected(B, res, d, x, N, lo, hi, theta); });
         else ranges(l, [&](Index lo, Index hi) { E::cheb_first(B, b, res, d, x, N, lo, hi, theta, false); });
         for (int it = 1; it <= k; ++it) {
           if (it == k && !need_residual) break;
