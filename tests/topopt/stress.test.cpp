@@ -371,3 +371,46 @@ TEST_CASE("stress: without centroid_components the stresses are the same and the
   CHECK(without.von_mises_centroid == with.von_mises_centroid);
   CHECK(without.max_von_mises == with.max_von_mises);
 }
+
+TEST_CASE("stress: the element loop on several threads gives the one-thread stresses and maximum bit for bit",
+          "[topopt][stress]") {
+  // topopt/fe/stress.cpp runs the element loop in consecutive chunks on all threads from 20000
+  // elements and merges the chunks' running-maximum records in chunk order. The reference is
+  // the same analysis on one thread (an independent run of the sequential loop): every
+  // element's values, the maximum, its element and location, for a graded cantilever under a
+  // tip load and a uniform bar pulled along x (whose equal stresses make ties for the maximum).
+  // 210 x 100 = 21000 elements, the direct solver (its solution does not depend on the count).
+  Problem p = cantilever(210, 100, 0, 1e-3, 2e-3, 10.0);
+  Load pull;
+  pull.nodes = NodeSelection::on_side(Side::xmax, "free end");
+  pull.force = Eigen::Vector3d(200.0, 0, 0);
+  p.load_cases.push_back(LoadCase{"pull", 1.0, {pull}});
+  Eigen::VectorXd graded(p.grid.element_count());
+  for (Eigen::Index e = 0; e < graded.size(); ++e) graded[e] = 0.3 + 0.7 * static_cast<double>(e % 13) / 12.0;
+  const Eigen::VectorXd solid = Eigen::VectorXd::Ones(p.grid.element_count());
+  for (const Eigen::VectorXd* x : std::vector<const Eigen::VectorXd*>{&graded, &solid}) {
+    StressOptions one = direct();
+    one.solver.threads = 1;
+    const StressAnalysis a = analyse_stress(p, *x, one);
+    for (const int threads : {2, 3}) {
+      CAPTURE(threads, x == &solid);
+      StressOptions many = direct();
+      many.solver.threads = threads;
+      const StressAnalysis b = analyse_stress(p, *x, many);
+      CHECK(b.von_mises_centroid == a.von_mises_centroid);
+      CHECK(b.von_mises_gauss == a.von_mises_gauss);
+      CHECK(b.centroid_stress_case0 == a.centroid_stress_case0);
+      CHECK(b.max_von_mises == a.max_von_mises);
+      CHECK(b.max_von_mises_gauss == a.max_von_mises_gauss);
+      CHECK(b.max_von_mises_at == a.max_von_mises_at);
+      CHECK(b.governing_case == a.governing_case);
+      REQUIRE(b.cases.size() == a.cases.size());
+      for (std::size_t l = 0; l < a.cases.size(); ++l) {
+        CHECK(b.cases[l].max_von_mises == a.cases[l].max_von_mises);
+        CHECK(b.cases[l].max_von_mises_element == a.cases[l].max_von_mises_element);
+        CHECK(b.cases[l].max_von_mises_gauss == a.cases[l].max_von_mises_gauss);
+        CHECK(b.cases[l].max_displacement == a.cases[l].max_displacement);
+      }
+    }
+  }
+}
