@@ -224,12 +224,16 @@ class SimpModel {
       return ensure_finite(c, "topology optimization", "compliance");
     }
     dc.setZero(nel);
+    // x^(p-1) once for all the cases (a work vector: dead after this step; the same products as
+    // with pow in the loop below, so the same bits).
+    Eigen::VectorXd& xp1 = wb_;
+    xp1.resize(nel);
+    for (Eigen::Index e = 0; e < nel; ++e) xp1[e] = std::pow(xPhys[e], p - 1);
     for (Eigen::Index l = 0; l < cases_; ++l) {
       element_energies(g_, KE_, U_.col(l), ce_);
       const double w = weights_[l];
       c += w * E.dot(ce_);
-      for (Eigen::Index e = 0; e < nel; ++e)
-        dc[e] -= w * p * (E0_ - Emin_) * std::pow(xPhys[e], p - 1) * ce_[e];
+      for (Eigen::Index e = 0; e < nel; ++e) dc[e] -= w * p * (E0_ - Emin_) * xp1[e] * ce_[e];
     }
     return ensure_finite(c, "topology optimization", "compliance");
   }

@@ -317,9 +317,17 @@ TEST_CASE("mgcg 2D: set_moduli once then solve(f, u) per load case gives bit for
 TEST_CASE("mgcg 2D: load cases solved concurrently by several workers equal one worker's, bit for bit",
           "[topopt][mgcg2d]") {
   // LinearSolverOptions::threads = 0 lets the backend spread the cases of a small grid over the
-  // cores (one solver each); threads = 1 solves them one after another on one solver.
-  const Setup s(mbb_problem(60, 20));
-  const Eigen::VectorXd E = simp_random_moduli(s.P, 10, 4);
+  // cores (one solver each: the first builds the operators, the others copy them, issue 28);
+  // threads = 1 solves them one after another on one solver. The backend's second call always
+  // runs the cases side by side (on a machine of two or more cores: its first call timed one
+  // worker, the second times several), and the moduli change between calls, as between design
+  // iterations, so each copy is of new operators. 160 x 40 elements: two levels, as the BLUE
+  // shin's 40 x 160 in `blue check` (a 60 x 20 grid is one banded direct level).
+  const Setup s(mbb_problem(160, 40));
+  {
+    MgcgQuad4Solver probe(s.P.grid.nelx, s.P.grid.nely, s.KE, s.fixed);
+    REQUIRE(probe.levels() == 2);
+  }
   Eigen::MatrixXd F(s.f.size(), 3);
   F.col(0) = s.f;
   F.col(1) = Eigen::VectorXd::Ones(s.f.size());
@@ -330,7 +338,9 @@ TEST_CASE("mgcg 2D: load cases solved concurrently by several workers equal one 
   auto one = make_linear_solver(s.P.grid, s.edof, s.KE, s.fixed, serial);
   auto many = make_linear_solver(s.P.grid, s.edof, s.KE, s.fixed, spread);
   Eigen::MatrixXd U1, U2;
-  for (int design_iteration = 0; design_iteration < 2; ++design_iteration) {  // warm starts too
+  for (int design_iteration = 0; design_iteration < 4; ++design_iteration) {  // warm starts too
+    CAPTURE(design_iteration);
+    const Eigen::VectorXd E = simp_random_moduli(s.P, 10, 4 + design_iteration);
     const LinearSolveStats a = one->solve(E, F, U1), b = many->solve(E, F, U2);
     CHECK(a.iterations == b.iterations);
     CHECK(a.relative_residual == b.relative_residual);

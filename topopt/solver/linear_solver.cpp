@@ -6,8 +6,10 @@
 #include <atomic>
 #include <chrono>
 #include <cmath>
+#include <condition_variable>
 #include <exception>
 #include <functional>
+#include <mutex>
 #include <thread>
 #include <type_traits>
 
@@ -55,16 +57,18 @@ void run_workers(int n, F&& f) {
 // A multigrid-CG solver (MgcgHex8Solver in 3D, MgcgQuad4Solver in 2D) behind the LinearSolver
 // interface: one CG solve per load case, each warm-started from U.
 //
-// The operators depend on the moduli only, so a worker builds them once per call
-// (set_moduli) and solves all its load cases on them. On a grid small enough that the solver
-// runs on one thread, several load cases are spread over up to `max_workers` workers, each a
-// solver of its own (own operators and work vectors) on its own thread: worker w solves the
-// cases l = w, w + W, ... Each case's CG is the same arithmetic whichever worker runs it, so U
-// does not depend on the number of workers, bit for bit.
+// The operators depend on the moduli only, so they are built once per call (set_moduli) and
+// every load case is solved on them. On a grid small enough that the solver runs on one thread,
+// several load cases are spread over up to `max_workers` workers, each a solver of its own (own
+// work vectors) on its own thread: worker 0 builds the operators, the others copy them from it
+// (copy_moduli_from: the same bits, a memory copy instead of the Galerkin products and the
+// coarsest factorisation), and worker w solves the cases l = w, w + W, ... Each case's CG is the
+// same arithmetic whichever worker runs it, so U does not depend on the number of workers, bit
+// for bit.
 //
-// Which is faster depends on the machine's load: W workers run the cases side by side but each
-// builds the operators, one worker builds them once but runs the cases in turn; with the other
-// cores busy, W workers only add set-ups. Since the count does not change the result, it is
+// Which is faster depends on the machine's load: W workers run the cases side by side after one
+// set-up and W - 1 copies, one worker runs them in turn; with the other cores busy, W workers
+// only add copies and thread switches. Since the count does not change the result, it is
 // chosen by measured cost: the first calls time one worker and W workers (wall seconds per CG
 // iteration), later calls use the faster, and every kProbeEvery-th call times the other again.
 template <typename Solver>
@@ -103,10 +107,35 @@ class MgcgBackend final : public LinearSolver {
     }
     const auto t0 = std::chrono::steady_clock::now();
     std::vector<MgcgStats> per_case(static_cast<std::size_t>(cases));
-    // Worker w: operators for E, then its share of the cases.
+    // Worker 0 builds the operators for E; the others wait for them and take a copy (the same
+    // bits as building them, for a fraction of the work), then each solves its share of the cases.
+    std::mutex m;
+    std::condition_variable cv;
+    enum class Setup { pending, ready, failed } setup = Setup::pending;
+    auto publish = [&](Setup outcome) {
+      {
+        const std::lock_guard<std::mutex> lock(m);
+        setup = outcome;
+      }
+      cv.notify_all();
+    };
     auto run = [&](int w) {
       Worker& k = workers_[static_cast<std::size_t>(w)];
-      k.solver.set_moduli(E);
+      if (w == 0) {
+        try {
+          k.solver.set_moduli(E);
+        } catch (...) {
+          publish(Setup::failed);
+          throw;
+        }
+        publish(Setup::ready);
+      } else {
+        std::unique_lock<std::mutex> lock(m);
+        cv.wait(lock, [&] { return setup != Setup::pending; });
+        if (setup == Setup::failed) return;  // worker 0 rethrows its error
+        lock.unlock();
+        k.solver.copy_moduli_from(workers_[0].solver);
+      }
       // In place on U's column (warm start in, solution out): distinct columns per worker, so
       // no two threads write the same entry.
       for (int l = w; l < cases; l += nw) {

@@ -117,6 +117,14 @@ class MgcgSolver {
   /// above), and every solve(f, u) after it reuses them. The set-up is deterministic in E, so
   /// set_moduli(E) + solve(f, u) gives bit for bit the result of solve(E, f, u).
   void set_moduli(const Eigen::VectorXd& E_element);
+  /// set_moduli() by copying: takes the operators, smoother bounds and coarsest factorisation
+  /// that `built` made in its last set_moduli() instead of computing them again (issue 28: the
+  /// load cases of one design iteration solved side by side on two solvers, one set-up). `built`
+  /// must be a solver of the same grid, element stiffness, supports and options; its operators
+  /// are only read, so it may solve on another thread meanwhile. Afterwards solve(f, u) is bit
+  /// for bit what `built`'s solve(f, u) is (the set-up is deterministic in E). Throws InputError
+  /// if `built` has not run set_moduli() or was made for another system.
+  void copy_moduli_from(const MgcgSolver& built);
   /// See set_moduli(); throws InputError if it has not run. MgcgStats::setup_seconds is that of
   /// the last set_moduli().
   MgcgStats solve(const Eigen::VectorXd& f, Eigen::VectorXd& u);

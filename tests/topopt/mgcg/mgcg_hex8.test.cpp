@@ -225,6 +225,54 @@ TEST_CASE("mgcg: a load given as a sparse matrix's column solves bit for bit as 
   CHECK_THROWS_AS(solver.solve_in_place(Fs, 2, u), blue::InputError);  // no such column
 }
 
+TEST_CASE("mgcg: a solver that copies another's set-up (copy_moduli_from) solves bit for bit as the one that "
+          "built it",
+          "[topopt][mgcg]") {
+  // Issue 28: the backend solves a design iteration's load cases side by side on two solvers and
+  // builds the operators once; the second takes a copy. The claim is identical arithmetic, so
+  // the reference is the building solver's own solve (and a fresh solve(E, f, u)), compared bit
+  // for bit. Three levels: a float coarse stencil with its Lanczos bound, and the banded
+  // coarsest factor, are all copied. The copying solver first had other moduli of its own.
+  const Problem P = cantilever(16, 8, 8);
+  const auto KE = hex8_stiffness_gauss(0.3);
+  const Eigen::VectorXd E = simp_random_moduli(P.nel(), 0.3, 11), E_other = simp_random_moduli(P.nel(), 0.5, 12);
+  MgcgOptions opt;
+  opt.levels = 3;
+  MgcgHex8Solver built(P.nelx, P.nely, P.nelz, KE, P.fixed, opt), copied(P.nelx, P.nely, P.nelz, KE, P.fixed, opt),
+      fresh(P.nelx, P.nely, P.nelz, KE, P.fixed, opt);
+  REQUIRE(built.levels() == 3);
+  CHECK_THROWS_AS(copied.copy_moduli_from(built), blue::InputError);  // nothing built yet
+  copied.set_moduli(E_other);
+  built.set_moduli(E);
+  copied.copy_moduli_from(built);
+  Eigen::VectorXd ub, uc, uf;
+  const MgcgStats sb = built.solve(P.f, ub), sc = copied.solve(P.f, uc), sf = fresh.solve(E, P.f, uf);
+  REQUIRE(sb.converged);
+  CHECK(sb.iterations > 0);
+  CHECK(sc.iterations == sb.iterations);
+  CHECK(sc.relative_residual == sb.relative_residual);
+  CHECK(sf.iterations == sb.iterations);
+  CHECK((uc - ub).cwiseAbs().maxCoeff() == 0.0);
+  CHECK((uf - ub).cwiseAbs().maxCoeff() == 0.0);
+  // Warm-started from half the solution: still the same bits.
+  Eigen::VectorXd wb = 0.5 * ub, wc = wb;
+  const MgcgStats tb = built.solve(P.f, wb), tc = copied.solve(P.f, wc);
+  CHECK(tb.iterations == tc.iterations);
+  CHECK((wb - wc).cwiseAbs().maxCoeff() == 0.0);
+  // Another system is refused: another grid, other supports.
+  const Problem Q = cantilever(16, 8, 4);
+  MgcgHex8Solver other_grid(Q.nelx, Q.nely, Q.nelz, KE, Q.fixed, opt);
+  CHECK_THROWS_AS(other_grid.copy_moduli_from(built), blue::InputError);
+  std::vector<char> fixed2 = P.fixed;
+  for (std::size_t d = 0; d < fixed2.size(); ++d)
+    if (!fixed2[d]) {
+      fixed2[d] = 1;
+      break;
+    }
+  MgcgHex8Solver other_supports(P.nelx, P.nely, P.nelz, KE, fixed2, opt);
+  CHECK_THROWS_AS(other_supports.copy_moduli_from(built), blue::InputError);
+}
+
 TEST_CASE("mgcg: CG iterations do not grow with the grid (multigrid scaling)",
           "[topopt][mgcg]") {
   // Same cantilever shape at three refinements; a one-level (Jacobi-like) method would need

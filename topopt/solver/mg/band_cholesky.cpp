@@ -73,8 +73,10 @@ int factorize_band(double* __restrict a, const double* __restrict d0, int n, int
   for (int k0 = 0; k0 < n; k0 += kPanel) {
     const int kp = std::min(kPanel, n - k0);      // panel columns k0 .. k0 + kp - 1
     const int rows = std::min(n - k0, h);         // panel rows k0 .. k0 + rows - 1
-    for (int t = 0; t < kPanel; ++t)
-      for (int r = 0; r < rows; ++r) ct[t][r] = (t < kp && r >= t && r - t <= bw) ? at(k0 + r, k0 + t) : 0.0;
+    // (Row by row: the panel's entries of row k0 + r are contiguous in a, the columns of tmp are
+    // not; the other order read a column of a at a stride of w doubles, a quarter of the time.)
+    for (int r = 0; r < rows; ++r)
+      for (int t = 0; t < kPanel; ++t) ct[t][r] = (t < kp && r >= t && r - t <= bw) ? at(k0 + r, k0 + t) : 0.0;
     for (int t = 0; t < kp; ++t) {
       const int k = k0 + t;
       double s = ct[t][t];
@@ -91,8 +93,11 @@ int factorize_band(double* __restrict a, const double* __restrict d0, int n, int
         for (int r = u; r < rend; ++r) ct[u][r] -= ct[t][r] * lu;
       }
     }
-    for (int t = 0; t < kp; ++t)
-      for (int r = t; r < std::min(rows, t + bw + 1); ++r) at(k0 + r, k0 + t) = ct[t][r];
+    // The same entries as for t: for r in [t, min(rows, t + bw + 1)), row by row (contiguous in a).
+    for (int r = 0; r < rows; ++r) {
+      double* row = &a[std::size_t(k0 + r) * w + (k0 - (k0 + r) + bw)];  // at(k0 + r, k0 + t) = row[t]
+      for (int t = std::max(0, r - bw); t < kp && t <= r; ++t) row[t] = ct[t][r];
+    }
     // Trailing rows i in [k1, k0 + rows): a(i, j) -= sum_t l_i,k0+t l_j,k0+t, j in
     // [max(k1, i - bw), i] (l = 0 outside the band, as stored in tmp).
     const int k1 = k0 + kp;
@@ -163,14 +168,46 @@ void solve_band(const double* __restrict a, const double* __restrict inv, double
       const double xi = x[i];
       for (int k = std::max(b0, i - bw); k < i; ++k) x[k] -= ri[k - i + bw] * xi;
     }
-    for (int i = i1 - 1; i >= b0; --i) {
-      const double* ri = a + std::size_t(i) * w;
-      const double xi = x[i];
-      const int k0 = std::max(0, i - bw);
-      double* xk = x + k0;
-      const double* rk = ri + (k0 - i + bw);
-      const int m = b0 - k0;
-      for (int k = 0; k < m; ++k) xk[k] -= rk[k] * xi;
+    // The block's rows' updates of x[k], k < b0, in the order above (row i1 - 1 first) but all
+    // of an entry's at once: one load and store of x[k] per block instead of one per row (each
+    // row's stores, one entry apart from the next row's loads, stalled those loads). Row i
+    // reaches k >= i - bw: the entries all rows reach, [i1 - 1 - bw, b0), in vectors, the few
+    // before them entry by entry.
+    const int nb = i1 - b0;
+    const double* r[4];
+    double xv[4];
+    for (int q = 0; q < nb; ++q) {
+      const int i = i1 - 1 - q;
+      r[q] = a + std::size_t(i) * w + (bw - i);  // r[q][k] = L(i, k)
+      xv[q] = x[i];
+    }
+    const int kall = std::max(0, i1 - 1 - bw);
+    for (int k = std::max(0, b0 - bw); k < kall; ++k) {
+      double v = x[k];
+      for (int q = 0; q < nb; ++q)
+        if (k >= i1 - 1 - q - bw) v -= r[q][k] * xv[q];
+      x[k] = v;
+    }
+    int k = kall;
+    if (nb == 4) {
+      for (; k + 8 <= b0; k += 8) {
+        v8d v, l0, l1, l2, l3;
+        BLUE_LD(v, x + k);
+        BLUE_LD(l0, r[0] + k);
+        BLUE_LD(l1, r[1] + k);
+        BLUE_LD(l2, r[2] + k);
+        BLUE_LD(l3, r[3] + k);
+        v -= l0 * xv[0];
+        v -= l1 * xv[1];
+        v -= l2 * xv[2];
+        v -= l3 * xv[3];
+        BLUE_ST(x + k, v);
+      }
+    }
+    for (; k < b0; ++k) {
+      double v = x[k];
+      for (int q = 0; q < nb; ++q) v -= r[q][k] * xv[q];
+      x[k] = v;
     }
   }
 }
@@ -188,6 +225,14 @@ int BandCholesky::factorize() {
   const int replaced = factorize_band(a_.data(), d0_.data(), n_, bw_, w_, tmp_.data());
   for (int i = 0; i < n_; ++i) d0_[i] = 1.0 / a_[std::size_t(i) * w_ + bw_];  // the solves multiply by these
   return replaced;
+}
+
+void BandCholesky::copy_factor_from(const BandCholesky& o) {
+  if (o.n_ != n_ || o.bw_ != bw_)
+    throw blue::InputError("band Cholesky: copy of a factor of size " + std::to_string(o.n_) + " and bandwidth " +
+                           std::to_string(o.bw_) + " into one of " + std::to_string(n_) + " and " + std::to_string(bw_));
+  std::copy(o.a_.begin(), o.a_.end(), a_.begin());
+  std::copy(o.d0_.begin(), o.d0_.end(), d0_.begin());
 }
 
 void BandCholesky::solve(double* x) const { solve_band(a_.data(), d0_.data(), x, n_, bw_, w_); }

@@ -30,6 +30,10 @@ class BandCholesky {
   /// diagonal; returns how many were replaced (0 for a well-posed problem). Throws
   /// blue::ComputationError if an assembled diagonal entry is not positive.
   int factorize();
+  /// Takes the factor (and its pivot reciprocals) of `o`, of the same size and bandwidth, as
+  /// factorize() left it there: solve() is then bit for bit o.solve(). Reads only what o.solve()
+  /// reads.
+  void copy_factor_from(const BandCholesky& o);
   /// Solves A x = b in place (x holds b on entry), after factorize().
   void solve(double* x) const;
 

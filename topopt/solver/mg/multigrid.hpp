@@ -861,6 +861,41 @@ struct Multigrid {
     moduli_set = true;
   }
 
+  // set_moduli() as a copy of what `o` (a solver of the same system) computed in its last one:
+  // everything set_moduli() writes that a solve reads (the moduli, each level's assembled
+  // operator, nodal block inverses, free masks and Chebyshev interval, the coarsest factor).
+  // Only reads `o`, which may be solving meanwhile (a solve writes none of these).
+  void copy_moduli(const Multigrid& o) {
+    if (!o.moduli_set) throw InputError("mgcg: copy_moduli_from a solver that has not run set_moduli(E)");
+    bool same = o.nel_ext == nel_ext && o.nlev == nlev && o.KE == KE && o.fixed == fixed &&
+                o.opt.block_jacobi == opt.block_jacobi && o.opt.float_coarse_stencils == opt.float_coarse_stencils &&
+                o.opt.chebyshev_ratio == opt.chebyshev_ratio && o.Ep.size() == Ep.size() &&
+                o.band.size() == band.size() && o.band.bandwidth() == band.bandwidth();
+    for (int l = 0; same && l < nlev; ++l) {
+      const Level<D>&A = lev[l], &B = o.lev[l];
+      same = A.Af.size() == B.Af.size() && A.Ad.size() == B.Ad.size() && A.dinv.size() == B.dinv.size() &&
+             A.freemask.size() == B.freemask.size();
+    }
+    if (!same) throw InputError("mgcg: copy_moduli_from a solver of another grid, element stiffness, supports or options");
+    const auto t0 = Clock::now();
+    auto copy = [](const auto& from, auto& to) { std::copy(from.begin(), from.end(), to.begin()); };
+    copy(o.Ep, Ep);
+    for (int l = 0; l < nlev; ++l) {
+      const Level<D>& B = o.lev[l];
+      Level<D>& A = lev[l];
+      copy(B.Af, A.Af);
+      copy(B.Ad, A.Ad);
+      copy(B.dinv, A.dinv);
+      copy(B.freemask, A.freemask);
+      A.lo = B.lo;
+      A.hi = B.hi;
+    }
+    band.copy_factor_from(o.band);
+    pivots_replaced = o.pivots_replaced;
+    setup_seconds = std::chrono::duration<double>(Clock::now() - t0).count();
+    moduli_set = true;
+  }
+
   // -------------------------------------------------------------------------------------------
   // 4. Operators, smoother, transfers, V-cycle.
   // -------------------------------------------------------------------------------------------
@@ -1441,6 +1476,11 @@ MgcgStats MgcgSolver<Dim>::solve(const Eigen::VectorXd& E_element, const Eigen::
 template <int Dim>
 void MgcgSolver<Dim>::set_moduli(const Eigen::VectorXd& E_element) {
   impl_->set_moduli(E_element);
+}
+
+template <int Dim>
+void MgcgSolver<Dim>::copy_moduli_from(const MgcgSolver& built) {
+  impl_->copy_moduli(*built.impl_);
 }
 
 template <int Dim>
