@@ -265,7 +265,7 @@ Eigen::AlignedBox3d placed_bounds(const meshes::TriangleMesh& mesh, const Eigen:
 }  // namespace
 
 PartResult compute_part(const PartSpec& part, const BodiesSpec& spec, const std::string& base_dir,
-                        const meshes::TriangleMesh* optimized_shin) {
+                        const meshes::TriangleMesh* optimized_shin, const meshes::MeshCheck* optimized_shin_check) {
   PartResult r;
   r.name = part.name;
   r.where = part.where;
@@ -311,6 +311,7 @@ PartResult compute_part(const PartSpec& part, const BodiesSpec& spec, const std:
       mesh = *optimized_shin;
       const double k = meshes::metres_per_unit(meshes::parse_length_unit(part.optimized_units, part.where + ".optimized_units"));
       mesh.V *= k;
+      if (k == 1.0) o.checked = optimized_shin_check;  // the very mesh that was checked
       X_LP = part.optimized_pose;
       o.repair = true;  // an isosurface may carry slivers; every repair is reported
     } else if (part.kind == PartSpec::Kind::mesh) {
@@ -370,7 +371,8 @@ const BodyResult* MassResult::find(const std::string& name) const {
 }
 
 MassResult compute_body_mass_properties(const BodiesSpec& spec, const std::string& base_dir,
-                                        const meshes::TriangleMesh* optimized_shin, double gravity) {
+                                        const meshes::TriangleMesh* optimized_shin, double gravity,
+                                        const meshes::MeshCheck* optimized_shin_check) {
   MassResult res;
   bool any_shin_part = false;
   for (const auto& body : spec.links) {
@@ -381,7 +383,7 @@ MassResult compute_body_mass_properties(const BodiesSpec& spec, const std::strin
     std::vector<MassProperties> parts;
     for (const auto& p : body.parts) {
       any_shin_part |= p.optimized_shin;
-      b.parts.push_back(compute_part(p, spec, base_dir, optimized_shin));
+      b.parts.push_back(compute_part(p, spec, base_dir, optimized_shin, optimized_shin_check));
       parts.push_back(b.parts.back().mp);
       for (const auto& w : b.parts.back().warnings) res.warnings.push_back(w);
     }

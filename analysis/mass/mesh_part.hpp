@@ -51,6 +51,11 @@ struct MeshPartOptions {
   /// except that a repair welds with meshes::default_weld_tolerance() first.
   std::optional<double> weld;
   bool check_self_intersections = true;
+  /// check_mesh(mesh, check_self_intersections) of this very mesh, made before (the shin_mesh
+  /// stage checks the optimized shin; issue 28): taken instead of checking again. Ignored with
+  /// `weld` (the check is of the welded mesh) or when it was made with the other
+  /// self-intersection setting. The caller vouches that it is this mesh's.
+  const meshes::MeshCheck* checked = nullptr;
 };
 
 /// Result: the mass properties in the mesh's frame and everything that was found or done.

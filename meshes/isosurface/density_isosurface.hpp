@@ -46,10 +46,12 @@
 
 #include <cmath>
 #include <cstddef>
+#include <optional>
 #include <string>
 #include <string_view>
 #include <vector>
 
+#include "meshes/cgal/mesh_checks.hpp"
 #include "meshes/mesh.hpp"
 
 namespace blue::meshes {
@@ -107,6 +109,9 @@ struct SolidCheck {
   double area = NAN;            ///< surface area [m^2]
   std::string checker;          ///< which implementations answered
   std::vector<std::string> problems;  ///< check_mesh()'s one line per problem found
+  /// check_mesh()'s whole result, the above came from (empty in a default SolidCheck): a later
+  /// user of the same mesh need not check it again (the mass of the optimized shin, issue 28).
+  std::optional<MeshCheck> mesh_check;
   /// Name of the first failed check ("closed", "manifold", ...) or "" when all pass.
   std::string failed() const;
   /// closed && manifold && oriented && outward && no_degenerate_faces (&& no self-

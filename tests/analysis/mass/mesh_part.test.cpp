@@ -161,3 +161,61 @@ TEST_CASE("mesh_file_mass: reading and weighing a binary STL in one call gives w
   // The 40 mm sphere's polyhedral volume is just under 4/3 pi r^3 (chords inside the sphere).
   CHECK_THAT(both.part.mp.volume, WithinRel(4.0 / 3.0 * M_PI * 0.02 * 0.02 * 0.02, 1e-3));
 }
+
+TEST_CASE("mesh part: a check made before (MeshPartOptions::checked) is taken instead of checking again, "
+          "unless the mesh is welded first or the self-intersection setting differs",
+          "[analysis][mass]") {
+  // Issue 28: the shin_mesh stage checks the optimized shin, and the mass stage takes that check.
+  // To show that the given check is the one used, it is check_mesh's own result with 3
+  // degenerate faces added (a 60 mm sphere has none): the part then warns about them.
+  const meshes::TriangleMesh m = sphere();
+  MeshPartOptions o;
+  o.density = 1240;  // PLA [kg/m^3] (any positive density serves)
+  const MeshPartResult plain = mesh_part_mass(m, "ball", o);
+  meshes::MeshCheck real = meshes::check_mesh(m, true);
+  REQUIRE(real.degenerate_faces == 0);
+  // The real check: the same result, bit for bit.
+  o.checked = &real;
+  const MeshPartResult same = mesh_part_mass(m, "ball", o);
+  CHECK(same.mp.mass == plain.mp.mass);
+  CHECK(same.mp.com == plain.mp.com);
+  CHECK(same.mp.inertia_com == plain.mp.inertia_com);
+  CHECK(same.warnings == plain.warnings);
+  CHECK(same.notes == plain.notes);
+  meshes::MeshCheck marked = real;
+  marked.degenerate_faces = 3;
+  o.checked = &marked;
+  const MeshPartResult taken = mesh_part_mass(m, "ball", o);
+  REQUIRE(taken.warnings.size() == plain.warnings.size() + 1);
+  CHECK_THAT(taken.warnings.back(), Contains("3 degenerate (zero-area) faces"));
+  // Made with self-intersections but asked without: checked again.
+  o.check_self_intersections = false;
+  CHECK(mesh_part_mass(m, "ball", o).warnings.size() == plain.warnings.size());
+  // With a weld the check must be of the welded mesh: checked again.
+  o.check_self_intersections = true;
+  o.weld = 1e-9;
+  CHECK(mesh_part_mass(m, "ball", o).warnings.size() == plain.warnings.size());
+}
+
+TEST_CASE("bodies: the shin mesh's own check reaches both optimized shin parts, taken instead of checking again",
+          "[analysis][mass]") {
+  // The shin mesh is a box in the shin domain (as bodies.test.cpp's stand-in test), moved by
+  // 0.3 um so that mesh_part_mass_memo has not weighed it before in this process (its key is
+  // the mesh's bytes; a check passed with the mesh vouches for the same result, see the test
+  // above). The embedded design's two shin parts are in metres (optimized_units: m), so the
+  // mesh they weigh is the checked one. To show the check is taken, it counts 3 shells (the box
+  // has one): both parts then carry the note of a part of several shells.
+  meshes::TriangleMesh shin = meshes::make_box({0.04, 0.16, 0.01});
+  shin.V.rowwise() += Eigen::RowVector3d(0.02 + 3e-7, 0.08, 0.005);
+  const design::Design d = design::load_embedded_design();
+  meshes::MeshCheck marked = meshes::check_mesh(shin, true);
+  REQUIRE(marked.shells == 1);
+  marked.shells = 3;
+  const MassResult shown = check::compute_body_mass_properties(d, &shin, &marked);
+  REQUIRE(shown.optimized_shin_used);
+  std::size_t noted = 0;
+  for (const BodyResult& b : shown.bodies)
+    for (const PartResult& p : b.parts)
+      for (const std::string& n : p.notes) noted += n.find("3 shells, weighed together") != std::string::npos;
+  CHECK(noted == 2);
+}
