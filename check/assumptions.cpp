@@ -362,6 +362,18 @@ AssumptionRegister fragile_study(const design::Design& design, const Run& base, 
   quiet.quiet = true;
   quiet.checks_only = true;
   quiet.hold_gaits = true;
+  // The study reads only the checks near their limits: the stages after the last one that holds
+  // one are not run (a stage reads only the stages before it, so the others' checks are the same).
+  std::set<std::string> near_ids;
+  for (const Check* c : near) near_ids.insert(c->id);
+  if (quiet.until.empty()) {
+    std::string last;
+    std::set<std::string> found;
+    for (const StageRecord& st : base.stages)
+      for (const std::string& id : st.check_ids)
+        if (near_ids.count(id)) found.insert(id), last = st.key;
+    if (found.size() == near_ids.size()) quiet.until = last;  // (else every stage runs)
+  }
   StageCache own;
   if (!quiet.cache) quiet.cache = &own;
   // Each value both ways: slot 2 i (+step) and 2 i + 1 (-step). A flip is a verdict that crosses

@@ -52,13 +52,14 @@ dynamics::MotorVerdict run_motor_verdict(const design::Design& d, const std::vec
   return dynamics::run_motor_verdict(b, *d.dynamics, d.requirements, inertials != nullptr, options);
 }
 
-mass::MassResult compute_body_mass_properties(const design::Design& design, const meshes::TriangleMesh* optimized_shin) {
+mass::MassResult compute_body_mass_properties(const design::Design& design, const meshes::TriangleMesh* optimized_shin,
+                                              const meshes::MeshCheck* optimized_shin_check) {
   if (!design.bodies)
     throw InputError(design.source_file + ": no bodies: section (the parts of each body), needed for mass properties");
   std::string base_dir;
   if (!design.source_file.empty() && design.source_file.front() != '<')
     base_dir = std::filesystem::path(design.source_file).parent_path().string();
-  return mass::compute_body_mass_properties(*design.bodies, base_dir, optimized_shin, design.gravity);
+  return mass::compute_body_mass_properties(*design.bodies, base_dir, optimized_shin, design.gravity, optimized_shin_check);
 }
 
 identify::BenchSetup make_bench_setup(const design::Design& design, const identify::BenchLog& log,

@@ -47,9 +47,12 @@ dynamics::MotorVerdict run_motor_verdict(const design::Design& design,
 
 /// Mass properties of every body of `design.bodies` (mass::compute_body_mass_properties), mesh
 /// paths relative to the design file's folder (the current folder for the embedded design), the
-/// weight at the design's gravity. Throws InputError when the design has no `bodies:` section.
+/// weight at the design's gravity; `optimized_shin_check` the mesh check of `optimized_shin`
+/// when the caller has it (mass::compute_body_mass_properties). Throws InputError when the
+/// design has no `bodies:` section.
 mass::MassResult compute_body_mass_properties(const design::Design& design,
-                                              const meshes::TriangleMesh* optimized_shin = nullptr);
+                                              const meshes::TriangleMesh* optimized_shin = nullptr,
+                                              const meshes::MeshCheck* optimized_shin_check = nullptr);
 
 /// The bench setup on the design's robot (build_robot, then identify::make_bench_setup).
 identify::BenchSetup make_bench_setup(const design::Design& design, const identify::BenchLog& log,

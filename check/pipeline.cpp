@@ -176,13 +176,18 @@ std::string input_text(const design::Design& d, const Options& options, const st
 // The hash of a stage's declared inputs: the tool's version and revision, the stage, each
 // declared Design section's text, the named dimensions those texts mention, the upstream
 // stages' hashes, and what an Options::reuse put in place of running it.
+// `texts` keeps each input's text for the run's later stages (several read `robot`, `motor`, ...).
 std::string stage_hash(const Stage& st, const design::Design& d, const Options& options,
                        const std::map<std::string, std::string>& hashes, const std::string& reuse,
-                       std::vector<std::string>& reads) {
+                       std::vector<std::string>& reads, std::map<std::string, std::string>& texts) {
   reads.assign(st.reads.begin(), st.reads.end());
   std::string text = std::string("blue ") + tool_version() + " " + build_revision() + "\nstage " + st.key + "\n";
   std::string read_texts;
-  for (const std::string& r : st.reads) read_texts += "read " + r + " = " + input_text(d, options, r) + "\n";
+  for (const std::string& r : st.reads) {
+    auto it = texts.find(r);
+    if (it == texts.end()) it = texts.emplace(r, input_text(d, options, r)).first;
+    read_texts += "read " + r + " = " + it->second + "\n";
+  }
   text += read_texts;
   // The named dimensions the declared sections' texts mention (their expressions' names, as
   // resolved values: a dimension written from others carries them), not every one: a moved
@@ -293,6 +298,10 @@ Run run_check(const design::Design& design, const Options& options, const Progre
   check_input_files(design, options.allow_outside_logs);
 
   std::map<std::string, std::string> hashes;  // stage key -> hash of its declared inputs
+  std::map<std::string, std::string> input_texts;  // declared input -> its text (stage_hash)
+  // The stages whose output depends on the run's kind (they read options.checks_only, or read a
+  // stage that does): such an output answers only a later run of the same kind.
+  std::set<std::string> by_kind;
   Context ctx{design, options, r, progress};
   ctx.hashes = &hashes;
   // The stages that exist for this design (the shin's only with a shin), in table order.
@@ -335,8 +344,12 @@ Run run_check(const design::Design& design, const Options& options, const Progre
     send(ProgressEvent::Kind::stage_started, i, 0, tag + ": " + st.title + " ...");
     const auto t0 = std::chrono::steady_clock::now();
     std::vector<std::string> reads;
-    rec.input_hash = stage_hash(st, design, options, hashes, reuse_of(options, st.key), reads);
+    rec.input_hash = stage_hash(st, design, options, hashes, reuse_of(options, st.key), reads, input_texts);
     hashes[st.key] = rec.input_hash;
+    if (std::find(st.reads.begin(), st.reads.end(), "options.checks_only") != st.reads.end() ||
+        std::any_of(st.after.begin(), st.after.end(), [&](const std::string& a) { return by_kind.count(a) > 0; }))
+      by_kind.insert(st.key);
+    const bool store = options.checks_only || options.store_full_outputs || !by_kind.count(st.key);
     const std::shared_ptr<const StageOutput> hit = options.cache ? options.cache->find(st.key, rec.input_hash) : nullptr;
     if (hit) {  // the same inputs: the same outputs, without running it
       rec = hit->record;
@@ -350,7 +363,7 @@ Run run_check(const design::Design& design, const Options& options, const Progre
       rec.reads = reads;
       for (const std::string& a : st.after)  // the earlier stages this design has
         if (hashes.count(a)) rec.after.push_back(a);
-      if (options.cache) options.cache->store(st.key, rec.input_hash, output_of(st, r, rec, first_check, first_note));
+      if (options.cache && store) options.cache->store(st.key, rec.input_hash, output_of(st, r, rec, first_check, first_note));
     }
     rec.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     send(ProgressEvent::Kind::stage_finished, i, rec.seconds,

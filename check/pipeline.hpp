@@ -37,6 +37,13 @@ struct Options {
   /// Read `tests:` bench logs that lie outside the design file's folder (`--allow-outside-logs`).
   /// Default false: such a log is refused (exit 2) naming where it resolves to.
   bool allow_outside_logs = false;
+  /// A full run (not checks_only) stores in `cache` also the outputs of the stages that depend
+  /// on the run's kind (those that read `options.checks_only`, and every stage after one: gait,
+  /// dynamics and those that read it). Only a later full run on the same cache can take them
+  /// (`blue diff`'s second design); `blue check`, whose later runs on its cache are checks-only
+  /// (the fragile study, --assumptions), says false and saves copying every simulated series.
+  /// The stages that do not depend on it (topopt, shin_mesh, mass, bench) are stored either way.
+  bool store_full_outputs = true;
   /// The run is wanted for its checks only (the perturbed runs of the assumption register and
   /// the screening of `blue size`): work whose results reach no check is not done. The
   /// reference trajectories are not simulated when every check the dynamics gives rests on the

@@ -5,6 +5,9 @@
 
 #include <algorithm>
 #include <cctype>
+#include <list>
+#include <memory>
+#include <mutex>
 #include <sstream>
 
 #include "core/input_error.hpp"
@@ -130,7 +133,9 @@ SourceKind classify_comment(const std::string& comment) {
   return SourceKind::noted;
 }
 
-std::vector<ValueSource> design_sources(const std::string& text, const std::string& file_name) {
+namespace {
+
+std::vector<ValueSource> read_sources(const std::string& text, const std::string& file_name) {
   YAML::Node root;
   try {
     root = YAML::Load(text);
@@ -144,6 +149,35 @@ std::vector<ValueSource> design_sources(const std::string& text, const std::stri
     for (auto it = root.begin(); it != root.end(); ++it)
       w.walk(it->second, it->first.Scalar(), it->first.Scalar(), it->first.Mark().line + 1, "");
   return w.out;
+}
+
+// The last answers by (file name, text), most recent first; a text that is refused is not kept.
+struct SourcesMemo {
+  std::mutex mutex;
+  std::list<std::pair<std::string, std::shared_ptr<const std::vector<ValueSource>>>> entries;
+};
+constexpr std::size_t kSourcesMemoEntries = 4;
+
+}  // namespace
+
+std::vector<ValueSource> design_sources(const std::string& text, const std::string& file_name) {
+  static SourcesMemo memo;
+  std::string key = file_name;
+  key.push_back('\0');
+  key += text;
+  {
+    std::lock_guard<std::mutex> lock(memo.mutex);
+    for (auto it = memo.entries.begin(); it != memo.entries.end(); ++it)
+      if (it->first == key) {
+        memo.entries.splice(memo.entries.begin(), memo.entries, it);
+        return *memo.entries.front().second;
+      }
+  }
+  auto values = std::make_shared<const std::vector<ValueSource>>(read_sources(text, file_name));
+  std::lock_guard<std::mutex> lock(memo.mutex);
+  memo.entries.emplace_front(std::move(key), values);
+  if (memo.entries.size() > kSourcesMemoEntries) memo.entries.pop_back();
+  return *values;
 }
 
 }  // namespace blue::design

@@ -35,7 +35,9 @@ struct ValueSource {
 
 /// Every scalar value under a map key of `text` (a design file), in file order. Values inside
 /// lists of scalars (`[0, 0, 1]`) are reported once for the list. Throws InputError naming
-/// `file_name` when the text is not YAML.
+/// `file_name` when the text is not YAML. A pure function of its two arguments: the last few
+/// answers are kept (thread-safe), since one `blue check` asks for the same file's values several
+/// times (the sources register, the tool defaults, the cards' sources, the fragile study).
 std::vector<ValueSource> design_sources(const std::string& text, const std::string& file_name);
 
 /// Classifies one comment (without the '#').

@@ -285,7 +285,9 @@ MotorVerdict motor_verdict(const Model& model, const std::vector<Actuator>& act,
     }
   }
   if (simulate) {
-    ReferenceRuns r = options.references ? *options.references : simulate_reference_runs(model, act, spec, options);
+    ReferenceRuns r = options.take_references ? std::move(*options.take_references)
+                      : options.references    ? *options.references
+                                              : simulate_reference_runs(model, act, spec, options);
     v.runs = std::move(r.runs);
     v.mirrored_runs = std::move(r.mirrored_runs);
     if (r.zero_run) v.zero_input = std::move(r.zero_input);

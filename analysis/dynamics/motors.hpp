@@ -136,6 +136,9 @@ struct VerdictOptions {
   /// The reference simulations, already run (simulate_reference_runs on the same model,
   /// actuators and spec with these options), or nullptr: the verdict runs them.
   const ReferenceRuns* references = nullptr;
+  /// As `references`, from a caller that has no further use for them: the verdict moves their
+  /// series into its result instead of copying them (the same result). Takes precedence.
+  ReferenceRuns* take_references = nullptr;
 };
 
 /// The simulations of a verdict that need only the model, its actuators and the spec: the

@@ -265,7 +265,7 @@ Eigen::AlignedBox3d placed_bounds(const meshes::TriangleMesh& mesh, const Eigen:
 }  // namespace
 
 PartResult compute_part(const PartSpec& part, const BodiesSpec& spec, const std::string& base_dir,
-                        const meshes::TriangleMesh* optimized_shin) {
+                        const meshes::TriangleMesh* optimized_shin, const meshes::MeshCheck* optimized_shin_check) {
   PartResult r;
   r.name = part.name;
   r.where = part.where;
@@ -313,6 +313,9 @@ PartResult compute_part(const PartSpec& part, const BodiesSpec& spec, const std:
       mesh.V *= k;
       X_LP = part.optimized_pose;
       o.repair = true;  // an isosurface may carry slivers; every repair is reported
+      // In metres the mesh is the one checked, bit for bit: its check stands (another unit
+      // rounds every vertex, so the mesh is checked as scaled).
+      if (k == 1.0) o.known_check = optimized_shin_check;
     } else if (part.kind == PartSpec::Kind::mesh) {
       r.kind = "mesh";
       namespace fs = std::filesystem;
@@ -370,7 +373,8 @@ const BodyResult* MassResult::find(const std::string& name) const {
 }
 
 MassResult compute_body_mass_properties(const BodiesSpec& spec, const std::string& base_dir,
-                                        const meshes::TriangleMesh* optimized_shin, double gravity) {
+                                        const meshes::TriangleMesh* optimized_shin, double gravity,
+                                        const meshes::MeshCheck* optimized_shin_check) {
   MassResult res;
   bool any_shin_part = false;
   for (const auto& body : spec.links) {
@@ -381,7 +385,7 @@ MassResult compute_body_mass_properties(const BodiesSpec& spec, const std::strin
     std::vector<MassProperties> parts;
     for (const auto& p : body.parts) {
       any_shin_part |= p.optimized_shin;
-      b.parts.push_back(compute_part(p, spec, base_dir, optimized_shin));
+      b.parts.push_back(compute_part(p, spec, base_dir, optimized_shin, optimized_shin_check));
       parts.push_back(b.parts.back().mp);
       for (const auto& w : b.parts.back().warnings) res.warnings.push_back(w);
     }

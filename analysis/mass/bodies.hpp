@@ -170,13 +170,18 @@ struct MassResult {
 /// in metres (in the coordinates its parts' `optimized_pose` expects); it replaces each part
 /// flagged `optimized_shin: true`. `base_dir` resolves mesh paths (the design file's folder; ""
 /// for the current folder). `gravity` |g| [m/s^2] weighs the robot for `bodies.weight_limit`.
+/// `optimized_shin_check`, when given, is meshes::check_mesh() of `optimized_shin` as passed
+/// (the isosurface's own check): each shin part in metres takes it instead of checking the same
+/// mesh again (MeshPartOptions::known_check; the same result).
 /// Throws InputError for unreadable or unusable meshes.
 MassResult compute_body_mass_properties(const BodiesSpec& spec, const std::string& base_dir,
-                                        const meshes::TriangleMesh* optimized_shin = nullptr, double gravity = 9.81);
+                                        const meshes::TriangleMesh* optimized_shin = nullptr, double gravity = 9.81,
+                                        const meshes::MeshCheck* optimized_shin_check = nullptr);
 
 /// Mass properties of one part in its link frame (the building block of the above).
 PartResult compute_part(const PartSpec& part, const BodiesSpec& spec, const std::string& base_dir,
-                        const meshes::TriangleMesh* optimized_shin);
+                        const meshes::TriangleMesh* optimized_shin,
+                        const meshes::MeshCheck* optimized_shin_check = nullptr);
 
 /// The mesh of a parametric solid at `segments` (in the part's own frame) [m].
 meshes::TriangleMesh solid_mesh(const SolidSpec& solid, int segments);

@@ -69,7 +69,9 @@ MeshPartResult mesh_part_mass(meshes::TriangleMesh mesh, const std::string& name
     r.weld = meshes::weld_vertices(mesh, tolerance);
   };
   if (options.weld) weld(*options.weld);
-  r.check = meshes::check_mesh(mesh, options.check_self_intersections);
+  const bool known = options.known_check && !options.weld &&
+                     options.known_check->self_intersections_checked == options.check_self_intersections;
+  r.check = known ? *options.known_check : meshes::check_mesh(mesh, options.check_self_intersections);
   meshes::MeshCheck used = r.check;
   if (!usable(r.check)) {
     if (!options.repair)

@@ -51,6 +51,11 @@ struct MeshPartOptions {
   /// except that a repair welds with meshes::default_weld_tolerance() first.
   std::optional<double> weld;
   bool check_self_intersections = true;
+  /// check_mesh(mesh, check_self_intersections) of this very mesh (bit for bit), when the caller
+  /// already has it (the isosurface's check of the optimized shin): taken instead of checking
+  /// the mesh again; it gives the same result. Ignored with `weld` (the welded mesh is another
+  /// mesh) or when it was made with the other self-intersection setting.
+  const meshes::MeshCheck* known_check = nullptr;
 };
 
 /// Result: the mass properties in the mesh's frame and everything that was found or done.

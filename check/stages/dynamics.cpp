@@ -168,12 +168,14 @@ void stage_dynamics(Context& ctx, StageRecord& rec) {
     v = dynamics::run_motor_verdict(fitted_robot, spec, ctx.design.requirements, in.has_value(), options);
   } else {
     options.motions = &design_demands;
-    options.references = references ? &*references : nullptr;
+    // The only verdict on the design's robot: the reference series move into it, not copied.
+    options.take_references = references ? &*references : nullptr;
     v = dynamics::run_motor_verdict(*ctx.run.robot, spec, ctx.design.requirements, in.has_value(), options);
+    options.take_references = nullptr;
   }
-  options.motions = &design_demands;
-  options.references = references ? &*references : nullptr;  // the design's robot and spec
   if (fitted) {
+    options.motions = &design_demands;
+    options.references = references ? &*references : nullptr;  // the design's robot and spec
     identify::BenchTestsResult& b = *ctx.results().bench;
     std::string used;
     for (const identify::AppliedValue& a : b.applied)

@@ -16,9 +16,12 @@ namespace {
 void stage_mass(Context& ctx, StageRecord& rec) {
   if (!ctx.design.bodies) return skip(rec, "the design has no bodies: section");
   const meshes::TriangleMesh* shin = ctx.results().shin_mesh ? &ctx.results().shin_mesh->mesh : nullptr;
+  // The isosurface checked this mesh already (closed: verified): the shin parts take that check.
+  const meshes::MeshCheck* shin_check =
+      shin && ctx.results().shin_mesh->closed ? &ctx.results().shin_mesh->check.mesh_check : nullptr;
   mass::MassResult m = ctx.options.reuse_mass && ctx.options.reuse && ctx.options.reuse->mass
                            ? *ctx.options.reuse->mass
-                           : compute_body_mass_properties(ctx.design, shin);
+                           : compute_body_mass_properties(ctx.design, shin, shin_check);
   // The parts must span the links the robot section states (refused otherwise: exit 2).
   if (ctx.design.dynamics)
     for (const std::string& w : mass::check_bodies_fit_links(m, *ctx.design.dynamics)) m.warnings.push_back(w);

@@ -29,13 +29,6 @@ void stage_shin(Context& ctx, StageRecord& rec) {
   std::vector<std::string> sources(spec.load_cases.size(), "design");
   std::map<std::string, Check::GoverningLoad> governing;  // per `from: dynamics` case: its load
   {
-    // Both stances: the mirrored runs load the fixed shin as the other leg's shin is loaded in
-    // the original runs (its mirror image, for a mirror-symmetric robot).
-    std::vector<dynamics::TrajectoryRun> runs;
-    if (ctx.run.motors) {
-      runs = ctx.run.motors->runs;
-      runs.insert(runs.end(), ctx.run.motors->mirrored_runs.begin(), ctx.run.motors->mirrored_runs.end());
-    }
     std::vector<std::string> notes;
     // The robot as it stands: the motions on its own feet, when the design has them.
     analysis::StanceMotions stance;
@@ -51,6 +44,15 @@ void stage_shin(Context& ctx, StageRecord& rec) {
         if (chain.body_names[b] == ds.contacts->root_body) stance.root_frame = static_cast<int>(b) + 1;
       stance.motions = &*ctx.run.motions;
       stance.knee_capacity = dynamics::stall_joint_torque(ctx.run.robot->actuators.front());
+    }
+    // The runs give the cases only when the motions do not (fill_dynamics_cases' rule): copied
+    // only then. Both stances: the mirrored runs load the fixed shin as the other leg's shin is
+    // loaded in the original runs (its mirror image, for a mirror-symmetric robot).
+    std::vector<dynamics::TrajectoryRun> runs;
+    const bool on_motions = stance.motions && !stance.motions->empty() && stance.foot >= 0;
+    if (ctx.run.motors && !on_motions) {
+      runs = ctx.run.motors->runs;
+      runs.insert(runs.end(), ctx.run.motors->mirrored_runs.begin(), ctx.run.motors->mirrored_runs.end());
     }
     analysis::fill_dynamics_cases(spec, ctx.run.robot ? &ctx.run.robot->model : nullptr, runs, stance,
                                   ctx.design.bodies ? &*ctx.design.bodies : nullptr, sources, notes, governing);

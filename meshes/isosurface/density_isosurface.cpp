@@ -318,6 +318,7 @@ SolidCheck check_solid(const TriangleMesh& mesh, bool self_intersections) {
   r.no_self_intersections = c.self_intersections_checked && !c.self_intersecting;
   r.volume = c.volume;
   r.problems = c.problems;
+  r.mesh_check = c;
   r.area = 0.0;
   for (Eigen::Index f = 0; f < mesh.F.rows(); ++f) {
     const Eigen::Vector3d a = mesh.V.row(mesh.F(f, 0)), b = mesh.V.row(mesh.F(f, 1)), d = mesh.V.row(mesh.F(f, 2));

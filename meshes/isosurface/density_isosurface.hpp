@@ -50,6 +50,7 @@
 #include <string_view>
 #include <vector>
 
+#include "meshes/cgal/mesh_checks.hpp"
 #include "meshes/mesh.hpp"
 
 namespace blue::meshes {
@@ -107,6 +108,9 @@ struct SolidCheck {
   double area = NAN;            ///< surface area [m^2]
   std::string checker;          ///< which implementations answered
   std::vector<std::string> problems;  ///< check_mesh()'s one line per problem found
+  /// check_mesh()'s own answer that these flags come from (self-intersections as checked): a
+  /// later weighing of this very mesh takes it instead of checking the mesh again.
+  MeshCheck mesh_check;
   /// Name of the first failed check ("closed", "manifold", ...) or "" when all pass.
   std::string failed() const;
   /// closed && manifold && oriented && outward && no_degenerate_faces (&& no self-

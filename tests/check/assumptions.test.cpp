@@ -216,3 +216,57 @@ TEST_CASE("fragile study of a plain check: only the values cited by the cards ne
   CHECK(failures < listed);
   CHECK(listed < summary);
 }
+
+TEST_CASE("fragile study: the stages after the last one holding a studied check are not run, and the verdicts, "
+          "responses and runs are those of a study that runs every stage",
+          "[tools][assumptions][fragile]") {
+  // BLUE's studied checks (utilisation within [0.729, 1.372]) are the motors' (dynamics stage)
+  // and the belts', the requirement's and the bearing slope's (transmission stage): the shin and
+  // urdf stages come after both and read only earlier stages, so their checks cannot matter.
+  const design::Design d = design::load_embedded_design();
+  check::StageCache cache;
+  check::Options po;
+  po.quiet = true;
+  po.cache = &cache;
+  const check::Run base = check::run_check(d, po);
+  const std::size_t shin_runs = cache.misses_by_stage()["shin"], urdf_runs = cache.misses_by_stage()["urdf"];
+  const check::AssumptionRegister s = check::fragile_study(d, base, po);
+  REQUIRE(s.runs > 0);
+  CHECK(cache.misses_by_stage()["shin"] == shin_runs);
+  CHECK(cache.misses_by_stage()["urdf"] == urdf_runs);
+  CHECK(cache.misses_by_stage()["transmission"] > 1);
+  // Every stage (until the last one, urdf): on a cache of its own, from the same base run.
+  check::StageCache all_cache;
+  check::Options all = po;
+  all.cache = &all_cache;
+  all.until = "urdf";
+  const check::Run base_all = check::run_check(d, all);
+  const check::AssumptionRegister every = check::fragile_study(d, base_all, all);
+  CHECK(all_cache.misses_by_stage()["shin"] > 1);
+  CHECK(every.runs == s.runs);
+  CHECK(every.checks_studied == s.checks_studied);
+  CHECK(every.values_moved == s.values_moved);
+  REQUIRE(every.assumptions.size() == s.assumptions.size());
+  for (std::size_t i = 0; i < s.assumptions.size(); ++i) {
+    const check::AssumptionInfluence &a = s.assumptions[i], &b = every.assumptions[i];
+    INFO(a.source.path << " " << a.perturbed_value);
+    CHECK(a.source.path == b.source.path);
+    CHECK(a.perturbed_value == b.perturbed_value);
+    CHECK(a.error == b.error);
+    CHECK(a.flips_verdict == b.flips_verdict);
+    REQUIRE(a.affected.size() == b.affected.size());
+    for (std::size_t k = 0; k < a.affected.size(); ++k) {
+      CHECK(a.affected[k].check == b.affected[k].check);
+      CHECK(a.affected[k].perturbed == b.affected[k].perturbed);
+      CHECK(a.affected[k].perturbed_verdict == b.affected[k].perturbed_verdict);
+    }
+  }
+  const std::vector<check::FragileVerdict> f = check::fragile_verdicts(s), g = check::fragile_verdicts(every);
+  REQUIRE(f.size() == g.size());
+  REQUIRE_FALSE(f.empty());  // BLUE has fragile verdicts (the bearing slope's, the hip motors')
+  for (std::size_t i = 0; i < f.size(); ++i) {
+    CHECK(f[i].check == g[i].check);
+    CHECK(f[i].assumption == g[i].assumption);
+    CHECK(f[i].utilisation_after == g[i].utilisation_after);
+  }
+}

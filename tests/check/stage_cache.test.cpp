@@ -59,6 +59,36 @@ TEST_CASE("stage cache: a second run of the same design takes every stage from t
   CHECK(comparable(check::run_check(d, plain)) == comparable(first));
 }
 
+TEST_CASE("stage cache: a full run with store_full_outputs = false leaves only the stages that do not depend on "
+          "the run's kind (topopt, shin_mesh, mass, bench), and a second run takes those with the same results",
+          "[check][cache][regression]") {
+  // blue check's own setting (its later runs on the cache are checks-only): gait reads
+  // options.checks_only, the dynamics reads it and the gait, the later stages read the dynamics.
+  const design::Design d = design::load_embedded_design();
+  check::StageCache cache;
+  check::Options o = cached(cache);
+  o.store_full_outputs = false;
+  const check::Run first = check::run_check(d, o);
+  const check::Run second = check::run_check(d, o);
+  for (const char* s : {"topopt", "shin_mesh", "mass", "bench"}) {
+    INFO(s);
+    CHECK(reused(second, s));
+  }
+  for (const char* s : {"gait", "dynamics", "transmission", "shin", "urdf"}) {
+    INFO(s);
+    CHECK_FALSE(reused(second, s));
+  }
+  CHECK(comparable(second) == comparable(first));
+  // A checks-only run after it takes the same early stages (what the fragile study reads).
+  check::Options c = o;
+  c.checks_only = true;
+  const check::Run only = check::run_check(d, c);
+  for (const char* s : {"topopt", "shin_mesh", "mass", "bench"}) {
+    INFO(s);
+    CHECK(reused(only, s));
+  }
+}
+
 TEST_CASE("stage cache: an input-power change re-runs the transmission stage only, a shin change re-runs the shin "
           "optimization and everything after it",
           "[check][cache][regression]") {

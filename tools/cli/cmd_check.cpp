@@ -107,6 +107,7 @@ void register_check(CLI::App& app, Cli& cli) {
     if (args->assumptions || !args->no_fragile || !args->cache.empty()) {
       cache = std::make_unique<check::StageCache>(8, args->cache);
       options.cache = cache.get();
+      options.store_full_outputs = false;  // the runs after this one are checks-only
     }
 
     // 2) Run every stage into one Run value.

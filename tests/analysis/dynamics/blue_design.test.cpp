@@ -271,4 +271,19 @@ TEST_CASE("motor verdict: reference simulations run beforehand (simulate_referen
   const MotorVerdict one = run_motor_verdict(b, *d.dynamics, d.requirements, false, with);
   CHECK(one.runs.size() == 1);
   CHECK(one.runs.front().name == own.runs.front().name);
+  // Handed over (take_references, the dynamics stage's way): the same verdict, its series moved
+  // into the result, not copied (the caller's runs are left empty).
+  ReferenceRuns handed = r;
+  VerdictOptions take = o;
+  take.take_references = &handed;
+  const MotorVerdict moved = run_motor_verdict(b, *d.dynamics, d.requirements, false, take);
+  REQUIRE(moved.checks.size() == own.checks.size());
+  for (std::size_t i = 0; i < own.checks.size(); ++i) {
+    INFO(own.checks[i].id);
+    CHECK(moved.checks[i].value == own.checks[i].value);
+    CHECK(moved.checks[i].verdict == own.checks[i].verdict);
+  }
+  CHECK(moved.runs.size() == own.runs.size());
+  CHECK(moved.zero_input.final_q == own.zero_input.final_q);
+  CHECK(handed.runs.empty());
 }

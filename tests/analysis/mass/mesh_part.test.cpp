@@ -161,3 +161,37 @@ TEST_CASE("mesh_file_mass: reading and weighing a binary STL in one call gives w
   // The 40 mm sphere's polyhedral volume is just under 4/3 pi r^3 (chords inside the sphere).
   CHECK_THAT(both.part.mp.volume, WithinRel(4.0 / 3.0 * M_PI * 0.02 * 0.02 * 0.02, 1e-3));
 }
+
+TEST_CASE("mesh_part: a known check of the very mesh (known_check, the isosurface's) is taken instead of checking "
+          "again, with the same result; with a weld or the other self-intersection setting it is not",
+          "[analysis][mass]") {
+  // The check's shin parts weigh the optimized shin the isosurface has just checked (the costly
+  // self-intersection search): they take that check. Same mesh, same check, same mass.
+  const meshes::TriangleMesh m = sphere();
+  const meshes::MeshCheck c = meshes::check_mesh(m, true);
+  REQUIRE(c.bounds_volume());
+  MeshPartOptions o = pla();
+  const MeshPartResult plain = mesh_part_mass(m, "sphere", o);
+  o.known_check = &c;
+  const MeshPartResult taken = mesh_part_mass(m, "sphere", o);
+  CHECK(taken.mp.mass == plain.mp.mass);
+  CHECK(taken.mp.com == plain.mp.com);
+  CHECK(taken.mp.inertia_com == plain.mp.inertia_com);
+  CHECK(taken.check.problems == plain.check.problems);
+  CHECK(taken.check.self_intersections_checked);
+  // Taken, not computed again: a known check that calls the mesh open refuses it.
+  meshes::MeshCheck open = c;
+  open.closed = false;
+  open.boundary_edges = 1;
+  open.problems = {"1 boundary edge (stated by the test)"};
+  o.known_check = &open;
+  CHECK_THROWS_AS(mesh_part_mass(m, "sphere", o), InputError);
+  // A weld makes another mesh, and a check without self-intersections is another check: the
+  // mesh is checked itself, and weighs as before.
+  MeshPartOptions welded = o;
+  welded.weld = 1e-9;
+  CHECK(mesh_part_mass(m, "sphere", welded).mp.mass == plain.mp.mass);
+  MeshPartOptions fast = o;
+  fast.check_self_intersections = false;
+  CHECK(mesh_part_mass(m, "sphere", fast).mp.mass == plain.mp.mass);
+}
