@@ -163,7 +163,7 @@ TEST_CASE("mesh_file_mass: reading and weighing a binary STL in one call gives w
 }
 
 TEST_CASE("mesh_part: a known check of the very mesh (known_check, the isosurface's) is taken instead of checking "
-          "again, with the same result; with a weld or the other self-intersection setting it is not",
+          "again, with the same result, but not after a weld or with the other self-intersection setting",
           "[analysis][mass]") {
   // The check's shin parts weigh the optimized shin the isosurface has just checked (the costly
   // self-intersection search): they take that check. Same mesh, same check, same mass.
