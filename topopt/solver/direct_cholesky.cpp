@@ -9,6 +9,22 @@ namespace blue::topopt {
 #ifdef BLUE_HAVE_CHOLMOD
 // OpenBLAS's thread count, when the BLAS under CHOLMOD is OpenBLAS (weak: absent otherwise).
 extern "C" void openblas_set_num_threads(int) __attribute__((weak));
+// OpenBLAS's (pthreads build) shutdown of its worker threads (weak: absent otherwise).
+extern "C" void blas_thread_shutdown_(void) __attribute__((weak));
+
+namespace {
+// OpenBLAS starts its worker threads when it is loaded, and each spins (sched_yield) for 2^28
+// TSC cycles before it sleeps: measured (perf, issue 28) 0.12 s of a second core at the start
+// of every process that links CHOLMOD, whether it solves anything or not (bench_topopt --top3d
+// 30 10 2 ...: about 1 ms of CPU per design iteration). This process's static initialisers run
+// after the libraries' own, so the threads exist here and are stopped at once; a later
+// multithreaded BLAS call (a direct solve of >= kSerialBlasBelowDofs) starts them again
+// (OpenBLAS 0.3.21: exec_blas_async re-runs blas_thread_init).
+const bool kBlasThreadsStopped = [] {
+  if (blas_thread_shutdown_) blas_thread_shutdown_();
+  return true;
+}();
+}  // namespace
 #endif
 
 namespace {

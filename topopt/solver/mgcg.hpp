@@ -58,6 +58,19 @@ struct MgcgOptions {
                                       ///< traffic; preconditioner only, CG stays double)
   bool block_jacobi = true;  ///< smoother preconditioner D = nodal diagonal blocks of A
                              ///< (false: point Jacobi, D = diag A)
+  int recycle = -1;          ///< previous solutions kept to improve the warm start, 0..8: the
+                             ///< first solve after each set_moduli() starts CG from the best
+                             ///< combination (least energy error, a Galerkin projection) of the
+                             ///< caller's warm start and the solver's last `recycle` such
+                             ///< solutions; -1 = auto: 3 for hex8 grids of one thread (under
+                             ///< 20000 elements), else 0 (the former warm start, bit for bit)
+  int coarse_reuse = -1;     ///< set_moduli() calls, 0..1000, that may keep the coarse levels'
+                             ///< operators and coarsest factorisation built for an earlier E (the
+                             ///< fine level and its smoother always take the new E; CG still
+                             ///< solves to rtol), while the first solve after each needs at most
+                             ///< one CG iteration more than the first on fresh operators; 0 =
+                             ///< rebuild every time; -1 = auto: 8 for hex8 grids under 20000
+                             ///< elements, else 0 (the former solves, bit for bit)
 };
 
 /// Options of MgcgQuad4Solver: those of MgcgOptions (same meaning and ranges) with the 2D
@@ -77,6 +90,8 @@ struct MgcgStats {
   double setup_seconds = 0;      ///< Galerkin operators + eigenvalue estimates [s]
   double solve_seconds = 0;      ///< total time of solve() [s]
   int coarse_pivots_replaced = 0;  ///< coarsest Cholesky pivots lost to rounding (normally 0)
+  bool coarse_reused = false;      ///< the coarse operators were built for an earlier
+                                   ///< set_moduli() (MgcgOptions::coarse_reuse)
 };
 
 /// Geometric multigrid-CG solver of K(E) u = f on a fixed grid of Dim = 2 (Q4) or 3 (hex8) unit
@@ -114,8 +129,9 @@ class MgcgSolver {
 
   /// The two halves of the solve above, for several load cases on one stiffness: set_moduli()
   /// builds the operators, smoother bounds and coarsest factorisation for E_element (checked as
-  /// above), and every solve(f, u) after it reuses them. The set-up is deterministic in E, so
-  /// set_moduli(E) + solve(f, u) gives bit for bit the result of solve(E, f, u).
+  /// above; with MgcgOptions::coarse_reuse the coarse ones may be kept from an earlier E), and
+  /// every solve(f, u) after it reuses them. The set-up is deterministic in the sequence of E
+  /// and solves, so set_moduli(E) + solve(f, u) gives bit for bit the result of solve(E, f, u).
   void set_moduli(const Eigen::VectorXd& E_element);
   /// See set_moduli(); throws InputError if it has not run. MgcgStats::setup_seconds is that of
   /// the last set_moduli().

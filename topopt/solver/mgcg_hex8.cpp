@@ -24,6 +24,10 @@ struct Element<3> {
   static constexpr int kPerm[8] = {3, 0, 2, 1, 7, 4, 6, 5};
   static constexpr SerialBelow kSerialBelow{/*entries=*/32768, /*slots=*/32768, /*nodes=*/4096};
   static constexpr bool kParallelGalerkin = true, kCoarseWithinFineWork = true;
+  // Solutions recycled into the warm start on one-thread grids (MgcgOptions::recycle, auto).
+  static constexpr int kAutoRecycle = 3;
+  // Set-ups that may reuse the coarse operators on those grids (MgcgOptions::coarse_reuse, auto).
+  static constexpr int kAutoCoarseReuse = 8;
   // Coarse stencils keep the 14 slots s <= 13 (the centre and the 13 before it) and read the
   // other 13 as mirrors: 126 of 243 entries per node, the same numbers (multigrid.hpp, coff).
   static constexpr bool kHalfStencil = true;

@@ -25,6 +25,8 @@ struct Element<2> {
   static constexpr int kPerm[4] = {3, 0, 2, 1};
   // 2D grids are small: the Galerkin operators are built on one thread.
   static constexpr bool kParallelGalerkin = false, kCoarseWithinFineWork = false;
+  static constexpr int kAutoRecycle = 0;  // MgcgOptions::recycle auto: off (2D results unchanged)
+  static constexpr int kAutoCoarseReuse = 0;  // MgcgOptions::coarse_reuse auto: off (the same)
   static constexpr bool kHalfStencil = false;  // the 9-point stencil is stored whole
   static constexpr bool kColumnStencil = false;  // in whole arrays (its kernels sweep node ranges)
   static constexpr SerialBelow kSerialBelow{/*entries=*/16384, /*slots=*/8192, /*nodes=*/8192};

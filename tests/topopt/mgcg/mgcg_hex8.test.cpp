@@ -276,19 +276,20 @@ TEST_CASE("mgcg: three threads give the same bits on every run", "[topopt][mgcg]
   // One team per solve sums the threads' partial sums in thread order (mg::team_sum), so a
   // solve is reproducible for any thread count; OpenMP's reduction(+), which the solver used
   // before, adds them in arrival order (measured: 3 runs, 3 different results at 3 threads).
-  // The reference is the first run itself; the second and third must equal it exactly.
+  // The reference is the first run itself; the second and third must equal it exactly. Each
+  // run is a fresh solver: on a grid this small one solver's later solves start from its
+  // recycled solutions (MgcgOptions::recycle) and are other computations.
   const Problem P = cantilever(40, 20, 20);
   const auto KE = hex8_stiffness_gauss(0.3);
   const Eigen::VectorXd E = simp_random_moduli(P.nel(), 0.3, 7);
   MgcgOptions opt;
   opt.threads = 3;
-  MgcgHex8Solver solver(P.nelx, P.nely, P.nelz, KE, P.fixed, opt);
   Eigen::VectorXd u0;
-  const MgcgStats s0 = solver.solve(E, P.f, u0);
+  const MgcgStats s0 = MgcgHex8Solver(P.nelx, P.nely, P.nelz, KE, P.fixed, opt).solve(E, P.f, u0);
   REQUIRE(s0.converged);
   for (int run = 1; run <= 2; ++run) {
     Eigen::VectorXd u;
-    const MgcgStats s = solver.solve(E, P.f, u);
+    const MgcgStats s = MgcgHex8Solver(P.nelx, P.nely, P.nelz, KE, P.fixed, opt).solve(E, P.f, u);
     CHECK(s.iterations == s0.iterations);
     CHECK(s.relative_residual == s0.relative_residual);
     CHECK((u - u0).cwiseAbs().maxCoeff() == 0.0);

@@ -54,6 +54,9 @@ void check_options(const MgcgOptions& o) {
           o.smoother_degree, "", "must be in 1..8");
   require(o.chebyshev_ratio > 1, "mgcg.chebyshev_ratio", o.chebyshev_ratio, "", "must be > 1");
   require(o.coarse_work > 0, "mgcg.coarse_work", o.coarse_work, "", "must be > 0");
+  require(o.recycle >= -1 && o.recycle <= 8, "mgcg.recycle", o.recycle, "", "must be in -1..8 (-1 = auto)");
+  require(o.coarse_reuse >= -1 && o.coarse_reuse <= 1000, "mgcg.coarse_reuse", o.coarse_reuse, "",
+          "must be in -1..1000 (-1 = auto)");
 }
 
 bool check_solve_inputs(const Eigen::VectorXd& E, Index nel, const char* nel_rule, const Eigen::VectorXd& f,

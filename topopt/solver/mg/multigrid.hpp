@@ -29,12 +29,14 @@
 #include <array>
 #include <chrono>
 #include <cmath>
+#include <cstring>
 #include <numeric>
 #include <sstream>
 #include <string>
 #include <vector>
 
 #include <Eigen/Core>
+#include <Eigen/Eigenvalues>
 
 #include "core/big_vector.hpp"
 #include "core/input_error.hpp"
@@ -333,6 +335,17 @@ struct Multigrid {
   BandCholesky band;
   std::vector<double> bandvec;
   int pivots_replaced = 0;
+  // Recycled solutions (MgcgOptions::recycle): the last first-after-set_moduli solutions,
+  // internal layout (ring, newest at hist_next - 1).
+  int recycle = 0;
+  std::vector<BigVectorNoInit<double>> hist;
+  int hist_count = 0, hist_next = 0;
+  int solves_since_moduli = 0;
+  // Coarse reuse (MgcgOptions::coarse_reuse): set_moduli() calls served by the coarse operators
+  // now held (0: none built), CG iterations of the first solve on them when fresh, and of the
+  // last first solve.
+  int coarse_reuse = 0, reuse_slack = 1;
+  int coarse_age = 0, fresh_iterations = -1, reuse_iterations = 0;
   bool moduli_set = false;   // set_moduli() has run: the operators are built
   double setup_seconds = 0;  // of the last set_moduli()
   std::vector<double> scratch;  // per thread: (nlev + 1) * NK
@@ -418,6 +431,20 @@ struct Multigrid {
     return s;
   }
 
+  // Solutions kept for the warm start (MgcgOptions::recycle; auto: E::kAutoRecycle on grids
+  // that run on one thread).
+  static int recycle_count(const Options& o, Index nel, int threads) {
+    if (o.recycle >= 0) return o.recycle;
+    (void)threads;
+    return nel < kSerialElements ? E::kAutoRecycle : 0;
+  }
+  static int solver_threads(const Options& o, Index nel) {
+    if (o.threads > 0) return o.threads;
+    // Small grids run on one thread: a CG iteration takes ~1 ms there, and the ~40 thread
+    // synchronisations per iteration would cost more than they save.
+    return nel < kSerialElements ? 1 : hardware_threads();
+  }
+
   static std::size_t estimate_memory_bytes(const C& ext, const Options& o) {
     check_dims(ext);
     check_options(o);
@@ -451,6 +478,8 @@ struct Multigrid {
       }
     }
     bytes += std::size_t(th) * (nl + 1) * NK * sizeof(double) + NQ * NK * sizeof(double);
+    const int rc = recycle_count(o, Grid<D>{internal(ext)}.elements_real(), solver_threads(o, Grid<D>{internal(ext)}.elements_real()));
+    if (rc > 0) bytes += std::size_t(rc) * D * E::make_grid(plan.ne[0]).N * sizeof(double);
     return bytes;
   }
 
@@ -462,10 +491,7 @@ struct Multigrid {
       : nel_ext(ext), opt(o) {
     const C ne0 = internal(ext);
     const Index nel = Grid<D>{ne0}.elements_real();
-    threads = o.threads > 0 ? o.threads : hardware_threads();
-    // Small grids run on one thread: a CG iteration takes ~1 ms there, and the ~40 thread
-    // synchronisations per iteration would cost more than they save.
-    if (o.threads == 0 && nel < kSerialElements) threads = 1;
+    threads = solver_threads(o, nel);
 
     // Element stiffness in internal order; it must be symmetric and finite.
     fine_lambda_bound = prepare_element_stiffness(KE_unitE, NQ, D, E::kPerm, o.block_jacobi, KE.data());
@@ -551,6 +577,10 @@ struct Multigrid {
     zero(elem_fixed, g0.eslots);
     zero(u, nd);
     zero(p, nd);
+    recycle = recycle_count(o, nel, threads);
+    coarse_reuse = o.coarse_reuse >= 0 ? o.coarse_reuse : (nel < kSerialElements ? E::kAutoCoarseReuse : 0);
+    hist.resize(std::size_t(recycle));
+    for (auto& h : hist) zero(h, nd);
     for_box<D>(g0.nn, [&](const C& c) {
       const Index ext_node = external_node(c);
       for (int d = 0; d < D; ++d) {
@@ -752,6 +782,13 @@ struct Multigrid {
     });
   }
 
+  // The fine level's nodal blocks for the current moduli, the coarse levels as they were
+  // (coarse reuse, MgcgOptions::coarse_reuse).
+  void refresh_fine_only() {
+    E::fine_diagonal(*this);
+    invert_blocks(0);
+  }
+
   void build_operators() {
     // Zero the assembled operators.
     for (Level<D>& L : lev) {
@@ -855,10 +892,22 @@ struct Multigrid {
     const auto t0 = Clock::now();
     check_moduli(Ev, Grid<D>{internal(nel_ext)}.elements_real(), rule("", "*").c_str());
     load_moduli(Ev);
-    build_operators();
-    estimate_eigenvalues();
+    // Coarse reuse: keep the coarse operators while they are young and the last first solve on
+    // them took at most kReuseSlack CG iterations more than the first one on fresh operators.
+    const bool reuse = coarse_reuse > 0 && nlev > 1 && coarse_age > 0 && coarse_age <= coarse_reuse &&
+                       reuse_iterations <= fresh_iterations + reuse_slack;
+    if (reuse) {
+      refresh_fine_only();
+      ++coarse_age;
+    } else {
+      build_operators();
+      estimate_eigenvalues();
+      coarse_age = 1;
+      fresh_iterations = -1;
+    }
     setup_seconds = std::chrono::duration<double>(Clock::now() - t0).count();
     moduli_set = true;
+    solves_since_moduli = 0;
   }
 
   // -------------------------------------------------------------------------------------------
@@ -1312,12 +1361,64 @@ struct Multigrid {
     return solve_with(load_f, uext, warm, t0);
   }
 
+  // Recycling (MgcgOptions::recycle): u becomes the combination u = V c of the basis V = (u if
+  // warm, the kept solutions newest first) that minimises the energy error ||u - K^-1 f||_K,
+  // i.e. (V^T K V) c = V^T f (a Galerkin projection onto span V; Wang, de Sturler & Paulino,
+  // IJNME 69 (2007) recycle Krylov subspaces across design iterations the same way). The
+  // caller's warm start is in V, so the start is never worse than it in the energy norm;
+  // nearly parallel solutions (late design iterations) are handled by a pseudo-inverse of the
+  // unit-diagonal scaled Gram matrix. r holds f (masked). Costs one fine product per vector.
+  void project_warm_start(bool warm) {
+    const Index nd = D * lev[0].g.N;
+    std::array<const double*, 9> v{};
+    int m = 0;
+    if (warm) v[m++] = u.data();
+    for (int k = 0; k < hist_count; ++k) {
+      const double* h = hist[std::size_t((hist_next - 1 - k + recycle) % recycle)].data();
+      // The caller's warm start is usually the last solution itself (the SIMP loop's U).
+      if (!(warm && k == 0 && std::memcmp(h, u.data(), sizeof(double) * std::size_t(nd)) == 0)) v[m++] = h;
+    }
+    if (m == 0 || (warm && m == 1)) return;  // nothing to combine
+    const double* f = lev[0].b.data();
+    Eigen::MatrixXd G(m, m);
+    Eigen::VectorXd g(m), s(m);
+    double* w = lev[0].d.data();  // A v_j; d (CG's q, the V-cycle's) is free until CG starts
+    for (int j = 0; j < m; ++j) {
+      apply(0, v[j], w);
+      for (int i = 0; i <= j; ++i) G(i, j) = G(j, i) = dot_n(v[i], w, nd);
+      g[j] = dot_n(v[j], f, nd);
+    }
+    for (int i = 0; i < m; ++i) s[i] = G(i, i) > 0 ? 1.0 / std::sqrt(G(i, i)) : 0.0;
+    const Eigen::MatrixXd Gs = s.asDiagonal() * G * s.asDiagonal();
+    const Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> eig(Gs);
+    if (eig.info() != Eigen::Success) return;
+    const Eigen::VectorXd lam = eig.eigenvalues();
+    const double cut = 1e-12 * lam.cwiseAbs().maxCoeff();
+    Eigen::VectorXd c = Eigen::VectorXd::Zero(m);
+    const Eigen::VectorXd gs = s.cwiseProduct(g);
+    for (int k = 0; k < m; ++k)
+      if (lam[k] > cut) c += eig.eigenvectors().col(k) * (eig.eigenvectors().col(k).dot(gs) / lam[k]);
+    c = s.cwiseProduct(c);
+    // Energy functional J(u) = u^T K u / 2 - f^T u of the combination against the warm start's.
+    const double J = 0.5 * c.dot(G * c) - c.dot(g);
+    const double J0 = warm ? 0.5 * G(0, 0) - g[0] : 0.0;
+    if (!(J < J0) || !c.allFinite()) return;
+    double* t = lev[0].t.data();  // free until the V-cycle
+    for (Index i = 0; i < nd; ++i) {
+      double acc = 0;
+      for (int k = 0; k < m; ++k) acc += c[k] * v[k][i];
+      t[i] = acc;
+    }
+    std::copy(t, t + nd, u.data());
+  }
+
   // The solve, with load_f(r) writing f into r (all D N slots) in the internal layout.
   template <typename LoadF>
   MgcgStats solve_with(LoadF& load_f, Eigen::Ref<Eigen::VectorXd> uext, bool warm, Clock::time_point t0) {
     MgcgStats st;
     st.levels = nlev;
     st.coarse_pivots_replaced = pivots_replaced;
+    st.coarse_reused = coarse_age > 1;
     st.setup_seconds = setup_seconds;
 
     // u into the internal layout; f into r (= lev[0].b) whenever CG forms its true residual
@@ -1339,6 +1440,8 @@ struct Multigrid {
       st.solve_seconds = std::chrono::duration<double>(Clock::now() - t0).count();
       return st;
     }
+    const bool first_case = ++solves_since_moduli == 1;
+    if (recycle > 0 && first_case) project_warm_start(warm);  // reads r = f, writes u
     // Preconditioned CG (mg/common.hpp), r = lev[0].b, z = lev[0].x.
     // All of CG on one team of threads (one parallel region per solve; every thread runs pcg).
     const double tol = opt.rtol * fnorm;
@@ -1354,6 +1457,16 @@ struct Multigrid {
       cg = r;
 #endif
     });
+    if (first_case) {
+      if (fresh_iterations < 0) fresh_iterations = cg.iterations;
+      reuse_iterations = cg.iterations;
+    }
+    if (recycle > 0 && first_case) {
+      auto& h = hist[std::size_t(hist_next)];
+      std::copy(u.begin(), u.begin() + nd, h.begin());
+      hist_next = (hist_next + 1) % recycle;
+      hist_count = std::min(hist_count + 1, recycle);
+    }
     st.iterations = cg.iterations;
     st.relative_residual = cg.rnorm / fnorm;
     st.converged = cg.rnorm <= tol;
