@@ -93,3 +93,52 @@ TEST_CASE("simp 3D: the direct and multigrid-CG backends give the same displacem
   CHECK(st.iterations > 0);
   CHECK((Um - Ud).norm() <= 1e-7 * Ud.norm());
 }
+
+TEST_CASE("simp 3D: top3d(30,10,2,0.5,3,1.2) matches top3d.m iteration by iteration (119 iterations, c = 964.0773)",
+          "[topopt][simp3d][paper]") {
+  // Reference: top3d.m (Liu & Tovar 2014, the listing as in simp3d's first test, headless) run
+  // as top3d(30,10,2,0.5,3,1.2) in GNU Octave 7.3.0 on this machine with the listing's
+  // per-iteration line fprintf(' It.:%5i Obj.:%11.4f ...'): 119 iterations, the last
+  // "Obj.: 964.0773". Every iteration's compliance must round to the printed one within one
+  // unit of its last digit (1e-4: the printing's 0.5e-4 plus the CG tolerance; iteration 59,
+  // printed 975.2458, is 975.24575 to 7 digits). The multigrid solver is the automatic choice
+  // with its defaults for a grid this small (recycled solutions, reused coarse operators:
+  // issue 28), and those must also cost fewer CG iterations than the solver without them.
+  static const double kTop3dObj[119] = {
+      4327.7169, 2516.8355, 1795.5848, 1497.0728, 1402.0860, 1335.3847, 1295.9900, 1262.8130,
+      1243.1220, 1224.5467, 1208.6790, 1194.9483, 1180.9756, 1168.5255, 1155.1469, 1141.1421,
+      1126.2909, 1113.8250, 1103.5231, 1092.8712, 1081.7225, 1069.5768, 1057.6082, 1047.4019,
+      1038.3782, 1030.8033, 1024.1970, 1019.2350, 1016.0101, 1013.5383, 1011.8813, 1010.3744,
+      1009.1845, 1007.9692, 1006.2578, 1003.7060, 1000.5383, 997.7090, 995.8258, 994.5639,
+      993.5621, 992.7516, 991.7204, 990.6175, 989.1373, 987.4131, 985.9007, 985.0462,
+      984.4523, 983.7691, 982.9489, 982.1196, 980.9349, 979.5038, 977.9175, 976.6513,
+      975.8376, 975.5394, 975.2458, 974.8810, 974.5915, 974.2711, 973.9581, 973.6756,
+      973.3698, 973.1866, 973.0586, 972.9521, 972.8460, 972.8043, 972.7030, 972.6196,
+      972.5728, 972.4248, 972.2366, 971.9550, 971.7324, 971.4726, 971.2690, 971.0669,
+      970.9535, 970.8833, 970.7535, 970.6763, 970.4873, 970.3560, 970.2052, 970.0094,
+      969.8579, 969.6130, 969.3936, 969.0854, 968.8756, 968.6426, 968.4160, 968.2187,
+      968.0489, 967.8085, 967.5216, 967.2733, 966.9997, 966.6637, 966.3553, 966.0361,
+      965.7124, 965.4023, 965.1200, 964.8746, 964.6760, 964.5382, 964.3951, 964.2963,
+      964.2602, 964.2096, 964.1780, 964.1037, 964.0921, 964.1115, 964.0773,
+  };
+  const Problem p = cantilever_problem(30, 10, 2);
+  SimpOptions o = top3d_simp_options(200);
+  o.volfrac = 0.5;
+  o.penal = 3;
+  o.rmin = 1.2;
+  const SimpResult r = run_simp(p, o);
+  INFO("solver " << r.solver);
+  REQUIRE(r.iterations == 119);
+  REQUIRE(r.history.size() == 119);
+  for (int k = 0; k < 119; ++k) {
+    CAPTURE(k + 1);
+    CHECK_THAT(r.history[static_cast<std::size_t>(k)].compliance, WithinAbs(kTop3dObj[k], 1e-4));
+  }
+  CHECK_THAT(r.volume_fraction, WithinAbs(0.499989, 1e-6));
+  SimpOptions former = o;
+  former.solver.mg_recycle = 0;
+  former.solver.mg_coarse_reuse = 0;
+  const SimpResult f = run_simp(p, former);
+  CHECK(f.iterations == 119);
+  CHECK(r.linear_iterations < f.linear_iterations);
+}

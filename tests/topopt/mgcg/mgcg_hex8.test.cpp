@@ -330,3 +330,97 @@ TEST_CASE("mgcg: memory estimate scales with the grid and counts the fine-level 
   CHECK(big / small < 9.0);
   CHECK(MgcgHex8Solver(16, 8, 8, hex8_stiffness_gauss(0.3), cantilever(16, 8, 8).fixed).levels() >= 2);
 }
+
+namespace {
+// A drifting SIMP design sequence, as the optimizer's: moduli Emin + x^3 (1 - Emin) of
+// densities that move by up to 0.05 per step from a random start (void fraction 0.3).
+std::vector<Eigen::VectorXd> drifting_moduli(int nel, int steps, std::uint32_t seed) {
+  std::vector<Eigen::VectorXd> out;
+  const Eigen::VectorXd E0 = simp_random_moduli(nel, 0.3, seed);
+  Eigen::VectorXd x = E0.cwiseMax(1e-9).array().pow(1.0 / 3.0).matrix();
+  std::uint32_t s = seed;
+  for (int k = 0; k < steps; ++k) {
+    for (int e = 0; e < nel; ++e) {
+      s = s * 1664525u + 1013904223u;  // Numerical Recipes' LCG
+      const double r = double(s >> 8) / double(1u << 24) - 0.5;
+      x[e] = std::min(1.0, std::max(1e-3, x[e] + 0.1 * r));
+    }
+    out.push_back((1e-9 + x.array().pow(3.0) * (1 - 1e-9)).matrix());
+  }
+  return out;
+}
+}  // namespace
+
+TEST_CASE("mgcg: recycled solutions and reused coarse operators still solve to rtol",
+          "[topopt][mgcg]") {
+  // Issue 28 (small 3D grids, MgcgOptions::recycle and coarse_reuse, on by default under 20000
+  // elements): over a drifting design sequence warm-started like the SIMP loop, every solve
+  // must still meet ||f - K u|| <= rtol ||f|| (recomputed here with top3d's edofMat, not the
+  // solver's kernels), the coarse operators must be reused on some set-ups, and the
+  // iterations may grow only a little over the former solver's (recycle = coarse_reuse = 0)
+  // on a sequence that does not suit them: random element-wise drift, where old solutions
+  // predict little (measured 349 against 330; on a real SIMP run they save, see simp3d's
+  // top3d(30,10,2) test).
+  const Problem P = cantilever(24, 8, 4);
+  const auto KE = hex8_stiffness_gauss(0.3);
+  const std::vector<Eigen::VectorXd> Es = drifting_moduli(P.nel(), 12, 11);
+  MgcgOptions off;
+  off.recycle = 0;
+  off.coarse_reuse = 0;
+  MgcgHex8Solver fresh(P.nelx, P.nely, P.nelz, KE, P.fixed, off);
+  MgcgHex8Solver recycling(P.nelx, P.nely, P.nelz, KE, P.fixed, {});
+  Eigen::VectorXd u_off = Eigen::VectorXd::Zero(P.ndof()), u_new = u_off;
+  int its_off = 0, its_new = 0, reused = 0;
+  for (std::size_t k = 0; k < Es.size(); ++k) {
+    CAPTURE(k);
+    const MgcgStats a = fresh.solve(Es[k], P.f, u_off);
+    const MgcgStats b = recycling.solve(Es[k], P.f, u_new);
+    REQUIRE(a.converged);
+    REQUIRE(b.converged);
+    CHECK(!a.coarse_reused);
+    its_off += a.iterations;
+    its_new += b.iterations;
+    reused += b.coarse_reused ? 1 : 0;
+    CHECK(residual_norm(P, KE, Es[k], u_new) <= 2e-8 * P.f.norm());
+    CHECK((u_new - u_off).norm() <= 1e-6 * u_off.norm());
+  }
+  CHECK(reused >= 3);
+  CHECK(double(its_new) <= 1.1 * double(its_off));
+}
+
+TEST_CASE("mgcg: grids from 20000 elements and explicit zeros keep the former solves bit for bit",
+          "[topopt][mgcg]") {
+  // The recycling and coarse reuse defaults stop at 20000 elements (the grids that run on all
+  // cores: 128k and 16M keep their results); on a small grid recycle = coarse_reuse = 0 must
+  // be the former solver, which the auto defaults of a 20250-element grid must equal too.
+  const auto KE = hex8_stiffness_gauss(0.3);
+  for (const auto& dims : {std::array<int, 3>{30, 27, 25}, std::array<int, 3>{12, 6, 4}}) {
+    const Problem P = cantilever(dims[0], dims[1], dims[2]);
+    const bool big = P.nel() >= 20000;
+    CAPTURE(P.nel());
+    const std::vector<Eigen::VectorXd> Es = drifting_moduli(P.nel(), big ? 3 : 6, 5);
+    MgcgOptions off;
+    off.recycle = 0;
+    off.coarse_reuse = 0;
+    off.threads = 1;
+    MgcgOptions dflt;
+    dflt.threads = 1;
+    MgcgHex8Solver a(P.nelx, P.nely, P.nelz, KE, P.fixed, off);
+    MgcgHex8Solver b(P.nelx, P.nely, P.nelz, KE, P.fixed, big ? dflt : off);
+    Eigen::VectorXd ua = Eigen::VectorXd::Zero(P.ndof()), ub = ua;
+    for (const Eigen::VectorXd& E : Es) {
+      const MgcgStats sa = a.solve(E, P.f, ua);
+      const MgcgStats sb = b.solve(E, P.f, ub);
+      CHECK(sa.iterations == sb.iterations);
+      CHECK(!sb.coarse_reused);
+      CHECK((ua - ub).cwiseAbs().maxCoeff() == 0.0);
+    }
+  }
+  MgcgOptions bad;
+  bad.recycle = 9;
+  const Problem Q = cantilever(4, 2, 2);
+  CHECK_THROWS_WITH(MgcgHex8Solver(4, 2, 2, KE, Q.fixed, bad), Catch::Matchers::Contains("mgcg.recycle"));
+  bad.recycle = -1;
+  bad.coarse_reuse = -2;
+  CHECK_THROWS_WITH(MgcgHex8Solver(4, 2, 2, KE, Q.fixed, bad), Catch::Matchers::Contains("mgcg.coarse_reuse"));
+}
