@@ -103,7 +103,7 @@ TEST_CASE("simp 3D: top3d(30,10,2,0.5,3,1.2) matches top3d.m iteration by iterat
   // unit of its last digit (1e-4: the printing's 0.5e-4 plus the CG tolerance; iteration 59,
   // printed 975.2458, is 975.24575 to 7 digits). The multigrid solver is the automatic choice
   // with its defaults for a grid this small (recycled solutions, reused coarse operators:
-  // issue 28), and those must also cost fewer CG iterations than the solver without them.
+  // issue 28).
   static const double kTop3dObj[119] = {
       4327.7169, 2516.8355, 1795.5848, 1497.0728, 1402.0860, 1335.3847, 1295.9900, 1262.8130,
       1243.1220, 1224.5467, 1208.6790, 1194.9483, 1180.9756, 1168.5255, 1155.1469, 1141.1421,
@@ -135,10 +135,4 @@ TEST_CASE("simp 3D: top3d(30,10,2,0.5,3,1.2) matches top3d.m iteration by iterat
     CHECK_THAT(r.history[static_cast<std::size_t>(k)].compliance, WithinAbs(kTop3dObj[k], 1e-4));
   }
   CHECK_THAT(r.volume_fraction, WithinAbs(0.499989, 1e-6));
-  SimpOptions former = o;
-  former.solver.mg_recycle = 0;
-  former.solver.mg_coarse_reuse = 0;
-  const SimpResult f = run_simp(p, former);
-  CHECK(f.iterations == 119);
-  CHECK(r.linear_iterations < f.linear_iterations);
 }

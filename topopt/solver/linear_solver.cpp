@@ -167,8 +167,6 @@ Options mgcg_options(const LinearSolverOptions& o) {
   if (o.mg_smoother_degree > 0) m.smoother_degree = o.mg_smoother_degree;
   if (o.mg_chebyshev_ratio > 0) m.chebyshev_ratio = o.mg_chebyshev_ratio;
   if (o.mg_coarse_work > 0) m.coarse_work = o.mg_coarse_work;
-  if (o.mg_recycle >= 0) m.recycle = o.mg_recycle;
-  if (o.mg_coarse_reuse >= 0) m.coarse_reuse = o.mg_coarse_reuse;
   return m;
 }
 #endif

@@ -48,8 +48,6 @@ struct LinearSolverOptions {
   int mg_smoother_degree = 0;     ///< Chebyshev degree, 1..8
   double mg_chebyshev_ratio = 0;  ///< smoothing interval ratio, > 1
   double mg_coarse_work = 0;      ///< coarsest banded work bound (dofs x bandwidth^2)
-  int mg_recycle = -1;            ///< solutions recycled into the warm start, 0..8 (-1: default)
-  int mg_coarse_reuse = -1;       ///< set-ups that may reuse the coarse operators, 0..1000 (-1: default)
 };
 
 /// What one call of solve() did.

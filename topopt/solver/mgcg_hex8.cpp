@@ -82,7 +82,11 @@ struct Element<3> {
       });
       return;
     }
-    m.for_entries(3 * g.N, [&](Index n) { y[n] = 0.0; });
+    // The node columns only: the margins are 0 in every vector and never written (1674 of
+    // top3d 30 x 10 x 2's N = 2858 slots per component).
+    m.ranges(0, [&](Index lo, Index hi) {
+      for (int d = 0; d < 3; ++d) std::fill(y + d * g.N + lo, y + d * g.N + hi, 0.0);
+    });
     fine_columns(m, column);
     team_serial([&]() {
       for (Index idx : m.fixed) y[idx] = 0.0;

@@ -332,19 +332,22 @@ TEST_CASE("mgcg: memory estimate scales with the grid and counts the fine-level 
 }
 
 namespace {
-// A drifting SIMP design sequence, as the optimizer's: moduli Emin + x^3 (1 - Emin) of
-// densities that move by up to 0.05 per step from a random start (void fraction 0.3).
-std::vector<Eigen::VectorXd> drifting_moduli(int nel, int steps, std::uint32_t seed) {
+// A drifting SIMP design sequence: moduli Emin + x^3 (1 - Emin) of densities that start random
+// (void fraction 0.3) and move per step either by a fresh random amount in [-0.05, 0.05] per
+// element (smooth = false: old solutions predict little) or by 0.005 along a fixed random
+// direction +-1 per element (smooth = true: a steady trend, as the SIMP loop's designs move).
+std::vector<Eigen::VectorXd> drifting_moduli(int nel, int steps, std::uint32_t seed, bool smooth) {
   std::vector<Eigen::VectorXd> out;
   const Eigen::VectorXd E0 = simp_random_moduli(nel, 0.3, seed);
-  Eigen::VectorXd x = E0.cwiseMax(1e-9).array().pow(1.0 / 3.0).matrix();
+  Eigen::VectorXd x = E0.cwiseMax(1e-9).array().pow(1.0 / 3.0).matrix(), dir(nel);
   std::uint32_t s = seed;
+  auto uniform = [&]() {  // [-0.5, 0.5), Numerical Recipes' LCG
+    s = s * 1664525u + 1013904223u;
+    return double(s >> 8) / double(1u << 24) - 0.5;
+  };
+  for (int e = 0; e < nel; ++e) dir[e] = uniform() < 0 ? -1.0 : 1.0;
   for (int k = 0; k < steps; ++k) {
-    for (int e = 0; e < nel; ++e) {
-      s = s * 1664525u + 1013904223u;  // Numerical Recipes' LCG
-      const double r = double(s >> 8) / double(1u << 24) - 0.5;
-      x[e] = std::min(1.0, std::max(1e-3, x[e] + 0.1 * r));
-    }
+    for (int e = 0; e < nel; ++e) x[e] = std::min(1.0, std::max(1e-3, x[e] + (smooth ? 0.005 * dir[e] : 0.1 * uniform())));
     out.push_back((1e-9 + x.array().pow(3.0) * (1 - 1e-9)).matrix());
   }
   return out;
@@ -354,38 +357,42 @@ std::vector<Eigen::VectorXd> drifting_moduli(int nel, int steps, std::uint32_t s
 TEST_CASE("mgcg: recycled solutions and reused coarse operators still solve to rtol",
           "[topopt][mgcg]") {
   // Issue 28 (small 3D grids, MgcgOptions::recycle and coarse_reuse, on by default under 20000
-  // elements): over a drifting design sequence warm-started like the SIMP loop, every solve
+  // elements): over drifting design sequences warm-started like the SIMP loop, every solve
   // must still meet ||f - K u|| <= rtol ||f|| (recomputed here with top3d's edofMat, not the
-  // solver's kernels), the coarse operators must be reused on some set-ups, and the
-  // iterations may grow only a little over the former solver's (recycle = coarse_reuse = 0)
-  // on a sequence that does not suit them: random element-wise drift, where old solutions
-  // predict little (measured 349 against 330; on a real SIMP run they save, see simp3d's
-  // top3d(30,10,2) test).
+  // solver's kernels) and agree with the former solver's (recycle = coarse_reuse = 0), and the
+  // coarse operators must be reused on some set-ups. On a steady trend the two save CG
+  // iterations (measured 24x8x4, 12 steps: 232 against 285); on random element-wise drift,
+  // where old solutions predict little, they may cost only a little (measured 346 against 320).
   const Problem P = cantilever(24, 8, 4);
   const auto KE = hex8_stiffness_gauss(0.3);
-  const std::vector<Eigen::VectorXd> Es = drifting_moduli(P.nel(), 12, 11);
-  MgcgOptions off;
-  off.recycle = 0;
-  off.coarse_reuse = 0;
-  MgcgHex8Solver fresh(P.nelx, P.nely, P.nelz, KE, P.fixed, off);
-  MgcgHex8Solver recycling(P.nelx, P.nely, P.nelz, KE, P.fixed, {});
-  Eigen::VectorXd u_off = Eigen::VectorXd::Zero(P.ndof()), u_new = u_off;
-  int its_off = 0, its_new = 0, reused = 0;
-  for (std::size_t k = 0; k < Es.size(); ++k) {
-    CAPTURE(k);
-    const MgcgStats a = fresh.solve(Es[k], P.f, u_off);
-    const MgcgStats b = recycling.solve(Es[k], P.f, u_new);
-    REQUIRE(a.converged);
-    REQUIRE(b.converged);
-    CHECK(!a.coarse_reused);
-    its_off += a.iterations;
-    its_new += b.iterations;
-    reused += b.coarse_reused ? 1 : 0;
-    CHECK(residual_norm(P, KE, Es[k], u_new) <= 2e-8 * P.f.norm());
-    CHECK((u_new - u_off).norm() <= 1e-6 * u_off.norm());
+  for (const bool smooth : {true, false}) {
+    CAPTURE(smooth);
+    const std::vector<Eigen::VectorXd> Es = drifting_moduli(P.nel(), 12, 11, smooth);
+    MgcgOptions off;
+    off.recycle = 0;
+    off.coarse_reuse = 0;
+    MgcgHex8Solver fresh(P.nelx, P.nely, P.nelz, KE, P.fixed, off);
+    MgcgHex8Solver recycling(P.nelx, P.nely, P.nelz, KE, P.fixed, {});
+    Eigen::VectorXd u_off = Eigen::VectorXd::Zero(P.ndof()), u_new = u_off;
+    int its_off = 0, its_new = 0, reused = 0;
+    for (std::size_t k = 0; k < Es.size(); ++k) {
+      CAPTURE(k);
+      const MgcgStats a = fresh.solve(Es[k], P.f, u_off);
+      const MgcgStats b = recycling.solve(Es[k], P.f, u_new);
+      REQUIRE(a.converged);
+      REQUIRE(b.converged);
+      CHECK(!a.coarse_reused);
+      its_off += a.iterations;
+      its_new += b.iterations;
+      reused += b.coarse_reused ? 1 : 0;
+      CHECK(residual_norm(P, KE, Es[k], u_new) <= 2e-8 * P.f.norm());
+      CHECK((u_new - u_off).norm() <= 1e-6 * u_off.norm());
+    }
+    INFO("CG iterations " << its_new << " against " << its_off);
+    CHECK(reused >= 3);
+    if (smooth) CHECK(its_new < its_off);
+    else CHECK(double(its_new) <= 1.1 * double(its_off));
   }
-  CHECK(reused >= 3);
-  CHECK(double(its_new) <= 1.1 * double(its_off));
 }
 
 TEST_CASE("mgcg: grids from 20000 elements and explicit zeros keep the former solves bit for bit",
@@ -398,7 +405,7 @@ TEST_CASE("mgcg: grids from 20000 elements and explicit zeros keep the former so
     const Problem P = cantilever(dims[0], dims[1], dims[2]);
     const bool big = P.nel() >= 20000;
     CAPTURE(P.nel());
-    const std::vector<Eigen::VectorXd> Es = drifting_moduli(P.nel(), big ? 3 : 6, 5);
+    const std::vector<Eigen::VectorXd> Es = drifting_moduli(P.nel(), big ? 3 : 6, 5, true);
     MgcgOptions off;
     off.recycle = 0;
     off.coarse_reuse = 0;

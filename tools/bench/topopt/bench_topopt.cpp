@@ -13,9 +13,7 @@
 //   with --profile: the time of each step of the OC loop (solve, sensitivities, filter, OC ...)
 //   with --repeat N: the run N times, best s/iter printed (for a quiet figure on a busy machine);
 //   --mg-degree K, --mg-ratio Q, --mg-coarse W: multigrid smoother degree, Chebyshev ratio and
-//   coarsest-level work bound; --mg-recycle R, --mg-reuse K: solutions recycled into the warm
-//   start and set-ups that may reuse the coarse operators (MgcgOptions::recycle / coarse_reuse;
-//   0 0 = the solver before issue 28's fourth pass) (defaults: the solver's)
+//   coarsest-level work bound (defaults: the solver's)
 //   with --history (--top88/--top3d): every design iteration's compliance and CG iterations
 // Figures go to stdout as a table; the issue's targets are printed beside them.
 
@@ -72,7 +70,6 @@ static int g_repeat = 1;
 static bool g_profile = false;
 static int g_mg_degree = 0;
 static double g_mg_ratio = 0, g_mg_coarse = 0;
-static int g_mg_recycle = -1, g_mg_reuse = -1;
 static bool g_history = false;
 
 static void run_2d() {
@@ -154,8 +151,6 @@ static int run_peer_case(bool three_d, const std::vector<double>& a, int repeat)
   o.solver.mg_smoother_degree = g_mg_degree;
   o.solver.mg_chebyshev_ratio = g_mg_ratio;
   o.solver.mg_coarse_work = g_mg_coarse;
-  o.solver.mg_recycle = g_mg_recycle;
-  o.solver.mg_coarse_reuse = g_mg_reuse;
   if (g_only_solver) o.solver.kind = !std::strcmp(g_only_solver, "direct") ? SolverKind::direct : SolverKind::mgcg;
   if (g_profile) {
     profile_peer_case(p, o);
@@ -259,8 +254,6 @@ int main(int argc, char** argv) {
     else if (!std::strcmp(argv[i], "--mg-degree") && i + 1 < argc) g_mg_degree = std::atoi(argv[++i]);
     else if (!std::strcmp(argv[i], "--mg-ratio") && i + 1 < argc) g_mg_ratio = std::atof(argv[++i]);
     else if (!std::strcmp(argv[i], "--mg-coarse") && i + 1 < argc) g_mg_coarse = std::atof(argv[++i]);
-    else if (!std::strcmp(argv[i], "--mg-recycle") && i + 1 < argc) g_mg_recycle = std::atoi(argv[++i]);
-    else if (!std::strcmp(argv[i], "--mg-reuse") && i + 1 < argc) g_mg_reuse = std::atoi(argv[++i]);
     else if (!std::strcmp(argv[i], "--history")) g_history = true;
     else if ((!std::strcmp(argv[i], "--top88") || !std::strcmp(argv[i], "--top3d"))) {
       const bool three_d = argv[i][5] == '3';
