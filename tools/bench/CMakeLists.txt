@@ -29,6 +29,10 @@ if(TARGET OpenMP::OpenMP_CXX)
   target_link_libraries(bench_mgcg PRIVATE OpenMP::OpenMP_CXX)
 endif()
 blue_warnings(bench_mgcg)
+# Issue 28: the solver's fine product and coarsest band solve against one core's FMA peak.
+add_executable(bench_mg_kernels mgcg/kernels_bench.cpp)
+target_link_libraries(bench_mg_kernels PRIVATE blue::topopt)
+blue_warnings(bench_mg_kernels)
 # H3: `blue mass` on a 1M-triangle STL: its stages, its function in process, and the whole
 # process (bench_mass [--quick] [--runs N] [--file STL] [--blue PATH]).
 add_executable(bench_mass mass/bench_mass.cpp)

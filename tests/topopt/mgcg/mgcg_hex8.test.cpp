@@ -393,6 +393,18 @@ TEST_CASE("mgcg: recycled solutions and reused coarse operators still solve to r
     if (smooth) CHECK(its_new < its_off);
     else CHECK(double(its_new) <= 1.1 * double(its_off));
   }
+  // A grid whose only level is the banded direct solve (top3d 8 x 4 x 2: 405 dofs) has nothing
+  // to recycle or reuse; a sequence of solves with the defaults must still work.
+  const Problem Q = cantilever(8, 4, 2);
+  MgcgHex8Solver one(Q.nelx, Q.nely, Q.nelz, KE, Q.fixed, {});
+  REQUIRE(one.levels() == 1);
+  Eigen::VectorXd u = Eigen::VectorXd::Zero(Q.ndof());
+  for (const Eigen::VectorXd& E : drifting_moduli(Q.nel(), 4, 3, true)) {
+    const MgcgStats st = one.solve(E, Q.f, u);
+    CHECK(st.converged);
+    CHECK(!st.coarse_reused);
+    CHECK(residual_norm(Q, KE, E, u) <= 2e-8 * Q.f.norm());
+  }
 }
 
 TEST_CASE("mgcg: grids from 20000 elements and explicit zeros keep the former solves bit for bit",

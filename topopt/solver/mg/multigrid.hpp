@@ -479,7 +479,7 @@ struct Multigrid {
     }
     bytes += std::size_t(th) * (nl + 1) * NK * sizeof(double) + NQ * NK * sizeof(double);
     const int rc = recycle_count(o, Grid<D>{internal(ext)}.elements_real(), solver_threads(o, Grid<D>{internal(ext)}.elements_real()));
-    if (rc > 0) bytes += std::size_t(rc) * D * E::make_grid(plan.ne[0]).N * sizeof(double);
+    if (rc > 0 && nl > 1) bytes += std::size_t(rc) * D * E::make_grid(plan.ne[0]).N * sizeof(double);
     return bytes;
   }
 
@@ -577,7 +577,9 @@ struct Multigrid {
     zero(elem_fixed, g0.eslots);
     zero(u, nd);
     zero(p, nd);
-    recycle = recycle_count(o, nel, threads);
+    // One level is a direct solve (CG's first iteration is exact): nothing to recycle, and that
+    // level has no work vectors for the projection.
+    recycle = nlev > 1 ? recycle_count(o, nel, threads) : 0;
     coarse_reuse = o.coarse_reuse >= 0 ? o.coarse_reuse : (nel < kSerialElements ? E::kAutoCoarseReuse : 0);
     hist.resize(std::size_t(recycle));
     for (auto& h : hist) zero(h, nd);
@@ -1380,8 +1382,11 @@ struct Multigrid {
     }
     if (m == 0 || (warm && m == 1)) return;  // nothing to combine
     const double* f = lev[0].b.data();
-    Eigen::MatrixXd G(m, m);
-    Eigen::VectorXd g(m), s(m);
+    // Fixed maximum sizes: no heap allocation in solve().
+    using Mat = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, 0, 9, 9>;
+    using Vec = Eigen::Matrix<double, Eigen::Dynamic, 1, 0, 9, 1>;
+    Mat G(m, m);
+    Vec g(m), s(m);
     double* w = lev[0].d.data();  // A v_j; d (CG's q, the V-cycle's) is free until CG starts
     for (int j = 0; j < m; ++j) {
       apply(0, v[j], w);
@@ -1389,13 +1394,13 @@ struct Multigrid {
       g[j] = dot_n(v[j], f, nd);
     }
     for (int i = 0; i < m; ++i) s[i] = G(i, i) > 0 ? 1.0 / std::sqrt(G(i, i)) : 0.0;
-    const Eigen::MatrixXd Gs = s.asDiagonal() * G * s.asDiagonal();
-    const Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> eig(Gs);
+    const Mat Gs = s.asDiagonal() * G * s.asDiagonal();
+    const Eigen::SelfAdjointEigenSolver<Mat> eig(Gs);
     if (eig.info() != Eigen::Success) return;
-    const Eigen::VectorXd lam = eig.eigenvalues();
+    const Vec lam = eig.eigenvalues();
     const double cut = 1e-12 * lam.cwiseAbs().maxCoeff();
-    Eigen::VectorXd c = Eigen::VectorXd::Zero(m);
-    const Eigen::VectorXd gs = s.cwiseProduct(g);
+    Vec c = Vec::Zero(m);
+    const Vec gs = s.cwiseProduct(g);
     for (int k = 0; k < m; ++k)
       if (lam[k] > cut) c += eig.eigenvectors().col(k) * (eig.eigenvectors().col(k).dot(gs) / lam[k]);
     c = s.cwiseProduct(c);
