@@ -62,8 +62,9 @@ struct MgcgOptions {
                              ///< first solve after each set_moduli() starts CG from the best
                              ///< combination (least energy error, a Galerkin projection) of the
                              ///< caller's warm start and the solver's last `recycle` such
-                             ///< solutions; -1 = auto: 3 for hex8 grids of one thread (under
-                             ///< 20000 elements), else 0 (the former warm start, bit for bit)
+                             ///< solutions (not on a one-level grid: a direct solve); -1 =
+                             ///< auto: 3 for hex8 grids under 20000 elements, else 0 (the former
+                             ///< warm start, bit for bit)
   int coarse_reuse = -1;     ///< set_moduli() calls, 0..1000, that may keep the coarse levels'
                              ///< operators and coarsest factorisation built for an earlier E (the
                              ///< fine level and its smoother always take the new E; CG still

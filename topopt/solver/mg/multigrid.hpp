@@ -432,7 +432,7 @@ struct Multigrid {
   }
 
   // Solutions kept for the warm start (MgcgOptions::recycle; auto: E::kAutoRecycle on grids
-  // that run on one thread).
+  // under kSerialElements, those that run on one thread unless told otherwise).
   static int recycle_count(const Options& o, Index nel, int threads) {
     if (o.recycle >= 0) return o.recycle;
     (void)threads;
@@ -895,7 +895,7 @@ struct Multigrid {
     check_moduli(Ev, Grid<D>{internal(nel_ext)}.elements_real(), rule("", "*").c_str());
     load_moduli(Ev);
     // Coarse reuse: keep the coarse operators while they are young and the last first solve on
-    // them took at most kReuseSlack CG iterations more than the first one on fresh operators.
+    // them took at most reuse_slack (1) CG iterations more than the first one on fresh ones.
     const bool reuse = coarse_reuse > 0 && nlev > 1 && coarse_age > 0 && coarse_age <= coarse_reuse &&
                        reuse_iterations <= fresh_iterations + reuse_slack;
     if (reuse) {
