@@ -24,6 +24,10 @@ struct Element<3> {
   static constexpr int kPerm[8] = {3, 0, 2, 1, 7, 4, 6, 5};
   static constexpr SerialBelow kSerialBelow{/*entries=*/32768, /*slots=*/32768, /*nodes=*/4096};
   static constexpr bool kParallelGalerkin = true, kCoarseWithinFineWork = true;
+  // Solutions recycled into the warm start on one-thread grids (MgcgOptions::recycle, auto).
+  static constexpr int kAutoRecycle = 3;
+  // Set-ups that may reuse the coarse operators on those grids (MgcgOptions::coarse_reuse, auto).
+  static constexpr int kAutoCoarseReuse = 8;
   // Coarse stencils keep the 14 slots s <= 13 (the centre and the 13 before it) and read the
   // other 13 as mirrors: 126 of 243 entries per node, the same numbers (multigrid.hpp, coff).
   static constexpr bool kHalfStencil = true;
@@ -78,7 +82,11 @@ struct Element<3> {
       });
       return;
     }
-    m.for_entries(3 * g.N, [&](Index n) { y[n] = 0.0; });
+    // The node columns only: the margins are 0 in every vector and never written (1674 of
+    // top3d 30 x 10 x 2's N = 2858 slots per component).
+    m.ranges(0, [&](Index lo, Index hi) {
+      for (int d = 0; d < 3; ++d) std::fill(y + d * g.N + lo, y + d * g.N + hi, 0.0);
+    });
     fine_columns(m, column);
     team_serial([&]() {
       for (Index idx : m.fixed) y[idx] = 0.0;

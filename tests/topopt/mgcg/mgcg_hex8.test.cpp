@@ -324,19 +324,20 @@ TEST_CASE("mgcg: three threads give the same bits on every run", "[topopt][mgcg]
   // One team per solve sums the threads' partial sums in thread order (mg::team_sum), so a
   // solve is reproducible for any thread count; OpenMP's reduction(+), which the solver used
   // before, adds them in arrival order (measured: 3 runs, 3 different results at 3 threads).
-  // The reference is the first run itself; the second and third must equal it exactly.
+  // The reference is the first run itself; the second and third must equal it exactly. Each
+  // run is a fresh solver: on a grid this small one solver's later solves start from its
+  // recycled solutions (MgcgOptions::recycle) and are other computations.
   const Problem P = cantilever(40, 20, 20);
   const auto KE = hex8_stiffness_gauss(0.3);
   const Eigen::VectorXd E = simp_random_moduli(P.nel(), 0.3, 7);
   MgcgOptions opt;
   opt.threads = 3;
-  MgcgHex8Solver solver(P.nelx, P.nely, P.nelz, KE, P.fixed, opt);
   Eigen::VectorXd u0;
-  const MgcgStats s0 = solver.solve(E, P.f, u0);
+  const MgcgStats s0 = MgcgHex8Solver(P.nelx, P.nely, P.nelz, KE, P.fixed, opt).solve(E, P.f, u0);
   REQUIRE(s0.converged);
   for (int run = 1; run <= 2; ++run) {
     Eigen::VectorXd u;
-    const MgcgStats s = solver.solve(E, P.f, u);
+    const MgcgStats s = MgcgHex8Solver(P.nelx, P.nely, P.nelz, KE, P.fixed, opt).solve(E, P.f, u);
     CHECK(s.iterations == s0.iterations);
     CHECK(s.relative_residual == s0.relative_residual);
     CHECK((u - u0).cwiseAbs().maxCoeff() == 0.0);
@@ -407,4 +408,117 @@ TEST_CASE("mgcg: memory estimate scales with the grid and counts the fine-level 
                               // on the smaller grid
   CHECK(big / small < 9.0);
   CHECK(MgcgHex8Solver(16, 8, 8, hex8_stiffness_gauss(0.3), cantilever(16, 8, 8).fixed).levels() >= 2);
+}
+
+namespace {
+// A drifting SIMP design sequence: moduli Emin + x^3 (1 - Emin) of densities that start random
+// (void fraction 0.3) and move per step either by a fresh random amount in [-0.05, 0.05] per
+// element (smooth = false: old solutions predict little) or by 0.005 along a fixed random
+// direction +-1 per element (smooth = true: a steady trend, as the SIMP loop's designs move).
+std::vector<Eigen::VectorXd> drifting_moduli(int nel, int steps, std::uint32_t seed, bool smooth) {
+  std::vector<Eigen::VectorXd> out;
+  const Eigen::VectorXd E0 = simp_random_moduli(nel, 0.3, seed);
+  Eigen::VectorXd x = E0.cwiseMax(1e-9).array().pow(1.0 / 3.0).matrix(), dir(nel);
+  std::uint32_t s = seed;
+  auto uniform = [&]() {  // [-0.5, 0.5), Numerical Recipes' LCG
+    s = s * 1664525u + 1013904223u;
+    return double(s >> 8) / double(1u << 24) - 0.5;
+  };
+  for (int e = 0; e < nel; ++e) dir[e] = uniform() < 0 ? -1.0 : 1.0;
+  for (int k = 0; k < steps; ++k) {
+    for (int e = 0; e < nel; ++e) x[e] = std::min(1.0, std::max(1e-3, x[e] + (smooth ? 0.005 * dir[e] : 0.1 * uniform())));
+    out.push_back((1e-9 + x.array().pow(3.0) * (1 - 1e-9)).matrix());
+  }
+  return out;
+}
+}  // namespace
+
+TEST_CASE("mgcg: recycled solutions and reused coarse operators still solve to rtol",
+          "[topopt][mgcg]") {
+  // Issue 28 (small 3D grids, MgcgOptions::recycle and coarse_reuse, on by default under 20000
+  // elements): over drifting design sequences warm-started like the SIMP loop, every solve
+  // must still meet ||f - K u|| <= rtol ||f|| (recomputed here with top3d's edofMat, not the
+  // solver's kernels) and agree with the former solver's (recycle = coarse_reuse = 0), and the
+  // coarse operators must be reused on some set-ups. On a steady trend the two save CG
+  // iterations (measured 24x8x4, 12 steps: 232 against 285); on random element-wise drift,
+  // where old solutions predict little, they may cost only a little (measured 346 against 320).
+  const Problem P = cantilever(24, 8, 4);
+  const auto KE = hex8_stiffness_gauss(0.3);
+  for (const bool smooth : {true, false}) {
+    CAPTURE(smooth);
+    const std::vector<Eigen::VectorXd> Es = drifting_moduli(P.nel(), 12, 11, smooth);
+    MgcgOptions off;
+    off.recycle = 0;
+    off.coarse_reuse = 0;
+    MgcgHex8Solver fresh(P.nelx, P.nely, P.nelz, KE, P.fixed, off);
+    MgcgHex8Solver recycling(P.nelx, P.nely, P.nelz, KE, P.fixed, {});
+    Eigen::VectorXd u_off = Eigen::VectorXd::Zero(P.ndof()), u_new = u_off;
+    int its_off = 0, its_new = 0, reused = 0;
+    for (std::size_t k = 0; k < Es.size(); ++k) {
+      CAPTURE(k);
+      const MgcgStats a = fresh.solve(Es[k], P.f, u_off);
+      const MgcgStats b = recycling.solve(Es[k], P.f, u_new);
+      REQUIRE(a.converged);
+      REQUIRE(b.converged);
+      CHECK(!a.coarse_reused);
+      its_off += a.iterations;
+      its_new += b.iterations;
+      reused += b.coarse_reused ? 1 : 0;
+      CHECK(residual_norm(P, KE, Es[k], u_new) <= 2e-8 * P.f.norm());
+      CHECK((u_new - u_off).norm() <= 1e-6 * u_off.norm());
+    }
+    INFO("CG iterations " << its_new << " against " << its_off);
+    CHECK(reused >= 3);
+    if (smooth) CHECK(its_new < its_off);
+    else CHECK(double(its_new) <= 1.1 * double(its_off));
+  }
+  // A grid whose only level is the banded direct solve (top3d 8 x 4 x 2: 405 dofs) has nothing
+  // to recycle or reuse; a sequence of solves with the defaults must still work.
+  const Problem Q = cantilever(8, 4, 2);
+  MgcgHex8Solver one(Q.nelx, Q.nely, Q.nelz, KE, Q.fixed, {});
+  REQUIRE(one.levels() == 1);
+  Eigen::VectorXd u = Eigen::VectorXd::Zero(Q.ndof());
+  for (const Eigen::VectorXd& E : drifting_moduli(Q.nel(), 4, 3, true)) {
+    const MgcgStats st = one.solve(E, Q.f, u);
+    CHECK(st.converged);
+    CHECK(!st.coarse_reused);
+    CHECK(residual_norm(Q, KE, E, u) <= 2e-8 * Q.f.norm());
+  }
+}
+
+TEST_CASE("mgcg: grids from 20000 elements and explicit zeros keep the former solves bit for bit",
+          "[topopt][mgcg]") {
+  // The recycling and coarse reuse defaults stop at 20000 elements (the grids that run on all
+  // cores: 128k and 16M keep their results); on a small grid recycle = coarse_reuse = 0 must
+  // be the former solver, which the auto defaults of a 20250-element grid must equal too.
+  const auto KE = hex8_stiffness_gauss(0.3);
+  for (const auto& dims : {std::array<int, 3>{30, 27, 25}, std::array<int, 3>{12, 6, 4}}) {
+    const Problem P = cantilever(dims[0], dims[1], dims[2]);
+    const bool big = P.nel() >= 20000;
+    CAPTURE(P.nel());
+    const std::vector<Eigen::VectorXd> Es = drifting_moduli(P.nel(), big ? 3 : 6, 5, true);
+    MgcgOptions off;
+    off.recycle = 0;
+    off.coarse_reuse = 0;
+    off.threads = 1;
+    MgcgOptions dflt;
+    dflt.threads = 1;
+    MgcgHex8Solver a(P.nelx, P.nely, P.nelz, KE, P.fixed, off);
+    MgcgHex8Solver b(P.nelx, P.nely, P.nelz, KE, P.fixed, big ? dflt : off);
+    Eigen::VectorXd ua = Eigen::VectorXd::Zero(P.ndof()), ub = ua;
+    for (const Eigen::VectorXd& E : Es) {
+      const MgcgStats sa = a.solve(E, P.f, ua);
+      const MgcgStats sb = b.solve(E, P.f, ub);
+      CHECK(sa.iterations == sb.iterations);
+      CHECK(!sb.coarse_reused);
+      CHECK((ua - ub).cwiseAbs().maxCoeff() == 0.0);
+    }
+  }
+  MgcgOptions bad;
+  bad.recycle = 9;
+  const Problem Q = cantilever(4, 2, 2);
+  CHECK_THROWS_WITH(MgcgHex8Solver(4, 2, 2, KE, Q.fixed, bad), Catch::Matchers::Contains("mgcg.recycle"));
+  bad.recycle = -1;
+  bad.coarse_reuse = -2;
+  CHECK_THROWS_WITH(MgcgHex8Solver(4, 2, 2, KE, Q.fixed, bad), Catch::Matchers::Contains("mgcg.coarse_reuse"));
 }

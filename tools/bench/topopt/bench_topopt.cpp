@@ -14,6 +14,7 @@
 //   with --repeat N: the run N times, best s/iter printed (for a quiet figure on a busy machine);
 //   --mg-degree K, --mg-ratio Q, --mg-coarse W: multigrid smoother degree, Chebyshev ratio and
 //   coarsest-level work bound (defaults: the solver's)
+//   with --history (--top88/--top3d): every design iteration's compliance and CG iterations
 // Figures go to stdout as a table; the targets are printed beside them.
 
 #include <array>
@@ -69,6 +70,7 @@ static int g_repeat = 1;
 static bool g_profile = false;
 static int g_mg_degree = 0;
 static double g_mg_ratio = 0, g_mg_coarse = 0;
+static bool g_history = false;
 
 static void run_2d() {
   std::printf("\n2D half MBB beam, volfrac 0.5, penal 3, rmin = nelx/60*1.5 ... (top88 scaling), OC;\n"
@@ -161,6 +163,8 @@ static int run_peer_case(bool three_d, const std::vector<double>& a, int repeat)
     best = std::min(best, r.seconds_per_iteration);
     best_setup = std::min(best_setup, r.setup_seconds);
   }
+  if (g_history)
+    for (const IterationRecord& it : r.history) std::printf("it %d c %.10g cg %d\n", it.iteration, it.compliance, it.linear_iterations);
   std::printf("%s: %lld elements, solver %s, %d iterations, c = %.4f, vol %.6f, best of %d: %.3f ms/iter, "
               "set-up %.1f ms, CG its/solve %.1f, peak %.1f MiB\n",
               three_d ? "top3d" : "top88", static_cast<long long>(p.grid.element_count()), r.solver.c_str(), r.iterations,
@@ -250,6 +254,7 @@ int main(int argc, char** argv) {
     else if (!std::strcmp(argv[i], "--mg-degree") && i + 1 < argc) g_mg_degree = std::atoi(argv[++i]);
     else if (!std::strcmp(argv[i], "--mg-ratio") && i + 1 < argc) g_mg_ratio = std::atof(argv[++i]);
     else if (!std::strcmp(argv[i], "--mg-coarse") && i + 1 < argc) g_mg_coarse = std::atof(argv[++i]);
+    else if (!std::strcmp(argv[i], "--history")) g_history = true;
     else if ((!std::strcmp(argv[i], "--top88") || !std::strcmp(argv[i], "--top3d"))) {
       const bool three_d = argv[i][5] == '3';
       const int n = 6;  // top88: nelx nely volfrac penal rmin ft; top3d: nelx nely nelz volfrac penal rmin
